@@ -145,15 +145,21 @@ impl<F: SystemFamily + ?Sized> Problem for StaticProblem<'_, F> {
     ) -> Result<(), ProblemError> {
         let n = self.dofs;
         // dR/dlambda by central differences through the family (cheap here).
+        // Every system is built before the auxiliary buffer is borrowed out of
+        // `self`, so an error return cannot leave it empty.
         let h = 1e-7 * (1.0 + lambda.abs());
+        let (plus, minus, sys) = (
+            self.system(lambda + h)?,
+            self.system(lambda - h)?,
+            self.system(lambda)?,
+        );
         let mut aux = std::mem::take(&mut self.r_aux);
-        self.eval(&self.system(lambda + h)?, x, jl);
-        self.eval(&self.system(lambda - h)?, x, &mut aux);
+        self.eval(&plus, x, jl);
+        self.eval(&minus, x, &mut aux);
         for (j, a) in jl.iter_mut().zip(&aux) {
             *j = (*j - a) / (2.0 * h);
         }
         self.r_aux = aux;
-        let sys = self.system(lambda)?;
         self.eval(&sys, x, r);
         sys.tangent_stiffness(&self.u, &mut self.kt);
         for i in 0..n {

@@ -169,6 +169,7 @@ mod tests {
                     multipliers: Vec::new(),
                     after_point: points.len() - 1,
                     test: 0.0,
+                    point: None,
                 });
             }
             for i in 0..20 {

@@ -117,6 +117,9 @@ pub struct SpecialPoint {
     /// The value of its defining condition there (e.g. `dlambda/ds` at a fold,
     /// `|rho| - 1` at a crossing).
     pub test: f64,
+    /// The located cycle itself (`None` where the branch returned to an
+    /// equilibrium, whose cycle has zero amplitude).
+    pub point: Option<CyclePoint>,
 }
 
 /// A periodic branch.
@@ -320,6 +323,7 @@ pub(crate) fn follow<F: SystemFamily + ?Sized>(
                 multipliers: Vec::new(),
                 after_point: index,
                 test: 0.0,
+                point: None,
             });
             branch.end = BranchEnd::ReturnedToEquilibrium { lambda: end.0 };
             return Ok(branch);
@@ -424,9 +428,10 @@ fn special(kind: SpecialKind, p: Probe<CyclePoint>, after_point: usize) -> Speci
         kind,
         lambda: p.data.lambda,
         omega: p.data.omega,
-        multipliers: p.data.multipliers.values,
+        multipliers: p.data.multipliers.values.clone(),
         after_point,
         test: p.test,
+        point: Some(p.data),
     }
 }
 

@@ -163,7 +163,10 @@ impl<F: SystemFamily + ?Sized> Problem for PeriodicProblem<'_, F> {
     ) -> Result<(), ProblemError> {
         let m = self.reference.len();
         let n = self.dim();
-        let sys = self.system(lambda)?;
+        // Both systems are built before any buffer is borrowed out of `self`, so
+        // an error return cannot leave one empty.
+        let h = 1e-7 * (1.0 + lambda.abs());
+        let (sys, plus) = (self.system(lambda)?, self.system(lambda + h)?);
         let omega = self.omega(&sys, x);
         {
             let (top, _) = jx.as_mut().split_at_row_mut(m);
@@ -190,8 +193,6 @@ impl<F: SystemFamily + ?Sized> Problem for PeriodicProblem<'_, F> {
         // dR/dlambda by a forward difference through the family: the model is one
         // evaluation more, and a relative error of 1e-7 in the parameter column does
         // not affect the Newton limit, only (negligibly) the tangent.
-        let h = 1e-7 * (1.0 + lambda.abs());
-        let plus = self.system(lambda + h)?;
         let mut rp = std::mem::take(&mut self.r_plus);
         self.residual_with(&plus, x, &mut rp);
         for i in 0..n {
