@@ -1,41 +1,67 @@
 //! The command line: `runner JOB.toml [--threads N] [--out DIR] [--quiet]
-//! [--no-plots]` runs a job, `runner check JOB.toml` validates it and prints it
-//! resolved. Exit codes: 0 all branches completed, 1 a branch failed (the others
-//! still ran) or the files could not be written, 2 a bad job or bad usage
-//! (nothing written).
+//! [--no-plots] [--resume] [--shard K/N]` runs a job, `runner check JOB.toml`
+//! validates it and prints it resolved, `runner merge OUT SHARD_DIR...` joins the
+//! shard folders of `--shard` runs. Exit codes: 0 all tasks completed, 1 a task
+//! failed (the others still ran) or the files could not be written, 2 a bad job
+//! or bad usage (nothing written).
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use clap::{Parser, Subcommand};
+use clap::{Args, Parser, Subcommand};
 
 use crate::job;
+use crate::merge;
 use crate::progress::Mode;
-use crate::run::{self, Options};
+use crate::run::{self, Options, RunError, Summary};
+use crate::shard::Shard;
 use crate::tasks;
 
 /// Batch bifurcation continuation of the Ravve-Gottlieb-Yarnitzky traveling
-/// joint: equilibrium and periodic branches, regions I-VI, stability maps.
+/// joint: equilibrium and periodic branches, regions I-VI, stability maps,
+/// forced responses.
 #[derive(Debug, Parser)]
 #[command(
     name = "runner",
     version,
     args_conflicts_with_subcommands = true,
-    after_help = "Exit codes: 0 every branch completed; 1 a branch failed (the others \
-                  still ran, see manifest.json) or files could not be written; 2 a bad job \
-                  or bad usage (nothing written)."
+    after_help = "Job kinds (the job file's `kind`; every key is in jobs/README.md):\n  \
+                  branches        equilibrium and periodic branches along one parameter, regions I-VI (Figures 4-7)\n  \
+                  stability_map   fixed-point stability on a grid of two parameters (Figure 3)\n  \
+                  forced          forced time-domain runs: sections, spectra, kind of motion, Lyapunov exponents (Figures 8-11)\n  \
+                  forced_map      the kind of forced motion on a grid of eps and/or Omega\n  \
+                  forced_branch   the forced response followed in eps or Omega by harmonic balance\n\n\
+                  Exit codes: 0 every task completed; 1 a task failed (the others still ran, see \
+                  manifest.json) or files could not be written; 2 a bad job or bad usage (nothing \
+                  written)."
 )]
 pub struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
-    /// The job file (TOML; see jobs/README.md).
-    job: Option<PathBuf>,
+    /// The job file (TOML; see jobs/README.md). One job per run.
+    job: Vec<PathBuf>,
+    #[command(flatten)]
+    common: Common,
+    /// Output folder (default: results/<job name>, or
+    /// results/<job name>.shard-K-of-N with --shard).
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Keep the finished tasks of an interrupted (or finished shard) run into the
+    /// same folder, from the same resolved job, and run only the rest.
+    #[arg(long)]
+    resume: bool,
+    /// Run only shard K of N (0 <= K < N; task i is in shard i mod N) and write
+    /// its parts; join the shards with `runner merge`.
+    #[arg(long, value_name = "K/N")]
+    shard: Option<Shard>,
+}
+
+/// Flags of both a run and a merge.
+#[derive(Debug, Args)]
+struct Common {
     /// Worker threads (default: one per core).
     #[arg(long, value_parser = clap::value_parser!(u16).range(1..))]
     threads: Option<u16>,
-    /// Output folder (default: results/<job name>).
-    #[arg(long)]
-    out: Option<PathBuf>,
     /// No progress output.
     #[arg(long)]
     quiet: bool,
@@ -51,32 +77,71 @@ enum Command {
         /// The job file.
         job: PathBuf,
     },
+    /// Join the shard folders of `runner JOB --shard K/N` runs into one output
+    /// folder: the tables, figures and manifest of the unsharded run.
+    Merge {
+        /// The output folder.
+        out: PathBuf,
+        /// The shard folders, every shard exactly once.
+        #[arg(required = true)]
+        shards: Vec<PathBuf>,
+        #[command(flatten)]
+        common: Common,
+    },
 }
 
 const BAD_JOB: u8 = 2;
 
+impl Common {
+    fn options(&self, out: Option<PathBuf>, resume: bool, shard: Option<Shard>) -> Options {
+        Options {
+            threads: self.threads.map(usize::from),
+            out,
+            progress: if self.quiet { Mode::Quiet } else { Mode::Auto },
+            plots: !self.no_plots,
+            resume,
+            shard,
+        }
+    }
+}
+
 /// Parses the arguments and runs; returns the exit code.
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
-    match (cli.command, cli.job) {
+    match (cli.command, cli.job.as_slice()) {
         (Some(Command::Check { job }), _) => check(&job),
-        (None, Some(path)) => {
-            let options = Options {
-                threads: cli.threads.map(usize::from),
-                out: cli.out,
-                progress: if cli.quiet { Mode::Quiet } else { Mode::Auto },
-                plots: !cli.no_plots,
-            };
-            execute(&path, &options)
+        (
+            Some(Command::Merge {
+                out,
+                shards,
+                common,
+            }),
+            _,
+        ) => {
+            let options = common.options(Some(out), false, None);
+            report(merge::merge(&shards, &options), &options)
         }
-        (None, None) => {
+        (None, [path]) => {
+            let options = cli.common.options(cli.out, cli.resume, cli.shard);
+            execute(path, &options)
+        }
+        (None, []) => {
             eprintln!("error: no job file given (try `runner --help`)");
+            ExitCode::from(BAD_JOB)
+        }
+        (None, several) => {
+            let names: Vec<String> = several.iter().map(|p| p.display().to_string()).collect();
+            eprintln!(
+                "error: one job at a time: got {} job files ({}); run them one after another",
+                several.len(),
+                names.join(", ")
+            );
             ExitCode::from(BAD_JOB)
         }
     }
 }
 
-fn check(path: &std::path::Path) -> ExitCode {
+fn check(path: &Path) -> ExitCode {
     let job = match job::load(path) {
         Ok(job) => job,
         Err(e) => {
@@ -96,7 +161,7 @@ fn check(path: &std::path::Path) -> ExitCode {
     }
 }
 
-fn execute(path: &std::path::Path, options: &Options) -> ExitCode {
+fn execute(path: &Path, options: &Options) -> ExitCode {
     let job = match job::load(path) {
         Ok(job) => job,
         Err(e) => {
@@ -108,7 +173,12 @@ fn execute(path: &std::path::Path, options: &Options) -> ExitCode {
         eprintln!("error: {}: {why}", path.display());
         return ExitCode::from(BAD_JOB);
     }
-    match run::run(&job, path, options) {
+    report(run::run(&job, path, options), options)
+}
+
+/// Says how a run or merge ended; its exit code.
+fn report(result: Result<Summary, RunError>, options: &Options) -> ExitCode {
+    match result {
         Ok(summary) if summary.failures.is_empty() => {
             if options.progress != Mode::Quiet {
                 eprintln!("wrote {}", summary.out.display());
@@ -127,8 +197,8 @@ fn execute(path: &std::path::Path, options: &Options) -> ExitCode {
             ExitCode::FAILURE
         }
         Err(e) => {
-            eprintln!("error: {e:#}");
-            ExitCode::FAILURE
+            eprintln!("error: {e}");
+            ExitCode::from(if e.is_usage() { BAD_JOB } else { 1 })
         }
     }
 }

@@ -1,5 +1,6 @@
-//! `manifest.json`: the job as resolved, the program, and per task what ran, how
-//! it ended and how long it took.
+//! `manifest.json`: the job as resolved, the program, per task what ran, how it
+//! ended and how long it took, the overall status, and every file of the folder
+//! with its size and SHA-256.
 
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -12,17 +13,29 @@ use crate::outcome::{Outcome, TaskOutcome};
 use crate::study::harmonics::Comparison;
 use crate::study::Failure;
 
-/// The record of a run.
+/// The record of a run, before its files are listed.
 #[derive(Debug, Serialize)]
 pub struct Manifest<'a> {
     pub program: &'static str,
     pub version: &'static str,
     pub job_file: String,
     pub job: &'a Job,
+    /// SHA-256 of the resolved job, as in every part.
+    pub job_sha256: &'a str,
+    /// `K/N` for a shard folder.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub shard: Option<String>,
+    /// The shard folders a merge read.
+    #[serde(skip_serializing_if = "<[_]>::is_empty")]
+    pub merged_from: Vec<String>,
     pub threads: usize,
+    /// `ok` when every task completed, `failed` when one or more did not.
     pub status: &'static str,
     pub total_seconds: f64,
-    pub tasks: Vec<TaskRecord<'a>>,
+    /// Tasks taken from the parts of an earlier run (`--resume`), not run again.
+    pub resumed_tasks: usize,
+    /// Each task's record ([`TaskRecord`]), in task order.
+    pub tasks: Vec<serde_json::Value>,
 }
 
 /// One task's record.
@@ -125,27 +138,38 @@ fn task(t: &TaskOutcome) -> TaskRecord<'_> {
     }
 }
 
-/// The manifest of a finished run.
-pub fn build<'a>(
-    job: &'a Job,
-    job_file: &Path,
-    outcomes: &'a [TaskOutcome],
-    threads: usize,
-    total_seconds: f64,
-) -> Manifest<'a> {
-    let tasks: Vec<TaskRecord> = outcomes.iter().map(task).collect();
-    Manifest {
-        program: env!("CARGO_PKG_NAME"),
-        version: env!("CARGO_PKG_VERSION"),
-        job_file: job_file.display().to_string(),
-        job,
-        threads,
-        status: if tasks.iter().all(|t| t.status == "ok") {
-            "ok"
-        } else {
-            "failed"
-        },
-        total_seconds,
-        tasks,
+/// Task `t`'s record, as kept in its part and listed in the manifest.
+pub fn record(t: &TaskOutcome) -> serde_json::Value {
+    serde_json::to_value(task(t)).unwrap_or_else(|e| {
+        serde_json::json!({
+            "id": t.task.id,
+            "status": "failed",
+            "failures": [{"stage": "manifest", "message": e.to_string()}],
+        })
+    })
+}
+
+/// Whether a task record says the task completed.
+pub fn record_ok(record: &serde_json::Value) -> bool {
+    record["status"] == "ok"
+}
+
+/// The overall status of a run of tasks with these records.
+pub fn status(records: &[serde_json::Value]) -> &'static str {
+    if records.iter().all(record_ok) {
+        "ok"
+    } else {
+        "failed"
     }
 }
+
+/// Lists every file of `dir` (but the manifest itself) with its size and
+/// SHA-256 under `files` and writes `dir/manifest.json`.
+pub fn write(dir: &Path, mut manifest: serde_json::Value) -> std::io::Result<()> {
+    let files = crate::checksum::listing(dir, NAME)?;
+    manifest["files"] = serde_json::to_value(files)?;
+    crate::write::json(dir, NAME, &manifest)
+}
+
+/// The manifest's file name.
+pub const NAME: &str = "manifest.json";

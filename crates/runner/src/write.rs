@@ -1,8 +1,8 @@
-//! Files: every table and the manifest are written to a hidden temporary file in
-//! the output folder and renamed into place, so an interrupted run never leaves a
-//! half-written file. Formatting of values happens here and only here.
+//! Files: values formatted as CSV text (here and only here), and files written
+//! into a run's staging folder (see [`crate::folder`]: readers never see it until
+//! it is complete).
 
-use std::fs::{self, File};
+use std::fs::File;
 use std::io::{self, BufWriter, Write};
 use std::path::Path;
 
@@ -40,40 +40,43 @@ fn format(cell: &Cell) -> String {
     }
 }
 
-/// Writes `dir/name` through `dir/.name.tmp` and a rename.
-fn atomic(
+/// Writes `dir/name` (inside a staging folder, so no one reads it half-written).
+fn file(
     dir: &Path,
     name: &str,
     write: impl FnOnce(&mut BufWriter<File>) -> io::Result<()>,
 ) -> io::Result<()> {
-    let temporary = dir.join(format!(".{name}.tmp"));
-    let mut out = BufWriter::new(File::create(&temporary)?);
+    let mut out = BufWriter::new(File::create(dir.join(name))?);
     write(&mut out)?;
-    out.flush()?;
-    drop(out);
-    fs::rename(&temporary, dir.join(name))
+    out.flush()
 }
 
-/// Writes `table` as `dir/<name>.csv`.
-pub fn table(dir: &Path, table: &Table) -> io::Result<()> {
-    atomic(dir, &format!("{}.csv", table.name.name()), |out| {
-        let mut csv = csv::Writer::from_writer(out);
-        csv.write_record(&table.header)?;
-        for row in &table.rows {
-            csv.write_record(row.iter().map(format))?;
-        }
-        csv.flush()
-    })
+/// The CSV text of `rows` (without a header): what a task's part holds for one
+/// table. The CSV of a table is its header's text followed by the rows' texts
+/// of its tasks in task order, since every record is formatted on its own.
+pub fn rows(rows: &[Vec<Cell>]) -> io::Result<Vec<u8>> {
+    let mut csv = csv::Writer::from_writer(Vec::new());
+    for row in rows {
+        csv.write_record(row.iter().map(format))?;
+    }
+    csv.into_inner().map_err(|e| e.into_error())
 }
 
-/// Writes `data` to `dir/name` (a figure).
+/// The CSV text of `table`'s header line.
+pub fn header(table: &Table) -> io::Result<Vec<u8>> {
+    let mut csv = csv::Writer::from_writer(Vec::new());
+    csv.write_record(&table.header)?;
+    csv.into_inner().map_err(|e| e.into_error())
+}
+
+/// Writes `data` to `dir/name` (a figure, a table).
 pub fn bytes(dir: &Path, name: &str, data: &[u8]) -> io::Result<()> {
-    atomic(dir, name, |out| out.write_all(data))
+    file(dir, name, |out| out.write_all(data))
 }
 
 /// Writes `value` as pretty JSON to `dir/name`.
 pub fn json(dir: &Path, name: &str, value: &impl Serialize) -> io::Result<()> {
-    atomic(dir, name, |out| {
+    file(dir, name, |out| {
         serde_json::to_writer_pretty(&mut *out, value)?;
         out.write_all(b"\n")
     })

@@ -29,6 +29,8 @@ fn run_job(name: &str, text: &str, plots: bool) -> PathBuf {
         out: Some(out.clone()),
         progress: Mode::Quiet,
         plots,
+        resume: false,
+        shard: None,
     };
     let summary = run(&job, Path::new("t.toml"), &options).unwrap();
     assert!(summary.failures.is_empty(), "{:?}", summary.failures);
