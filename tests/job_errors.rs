@@ -8,8 +8,9 @@ use std::path::Path;
 
 use common::{repo, runner, scratch};
 
-/// Writes `text` as `bad.toml`, runs it (and `check`), and returns stderr.
-fn rejected(name: &str, text: &str, line: usize, key: &str) {
+/// Writes `text` as `bad.toml`, runs it (and `check`), checks that both refuse it
+/// with one error at `line` naming `key`, and returns the error.
+fn rejected(name: &str, text: &str, line: usize, key: &str) -> String {
     let dir = scratch(name);
     let job = dir.join("bad.toml");
     std::fs::write(&job, text).unwrap();
@@ -33,7 +34,13 @@ fn rejected(name: &str, text: &str, line: usize, key: &str) {
     let check = runner(&["check", job.to_str().unwrap()]);
     assert_eq!(check.status.code(), Some(2), "{name}: check");
     assert!(check.stdout.is_empty());
+    assert_eq!(
+        String::from_utf8_lossy(&check.stderr),
+        stderr,
+        "{name}: check and run give the same error"
+    );
     std::fs::remove_dir_all(&dir).unwrap();
+    stderr
 }
 
 #[test]
@@ -154,6 +161,119 @@ fn malformed_forced_jobs_are_rejected() {
         "name = \"t\"\n[model]\neps = 1e-5\n",
         3,
         "model.eps",
+    );
+}
+
+#[test]
+fn arrays_of_the_wrong_length_are_rejected() {
+    let e = rejected(
+        "long-range",
+        "name = \"t\"\n[continuation]\nrange = [-1.8, -1.0, -0.3]\n",
+        3,
+        "continuation.range",
+    );
+    assert!(e.contains("expected an array of 2 numbers, got 3"), "{e}");
+    rejected(
+        "short-map-range",
+        "name = \"t\"\nkind = \"stability_map\"\n[map]\nx_range = [1.0]\n",
+        4,
+        "map.x_range",
+    );
+    let e = rejected(
+        "long-offset",
+        "name = \"t\"\nkind = \"forced\"\n[model]\nomega = 2.0\n\
+         [[forced.start]]\noffset = [0.01, 0.0, 0.0, 0.0, 0.0]\n",
+        6,
+        "forced.start.offset",
+    );
+    assert!(e.contains("expected an array of 4 numbers, got 5"), "{e}");
+}
+
+#[test]
+fn a_parameter_without_a_default_range_needs_one() {
+    for p in ["mu", "sigma", "zeta", "yc", "ro"] {
+        let e = rejected(
+            &format!("no-range-{p}"),
+            &format!("name = \"t\"\n[continuation]\nparameter = \"{p}\"\nstart = 0.5\n"),
+            3,
+            "continuation.range",
+        );
+        assert!(e.contains("has no default range"), "{e}");
+    }
+}
+
+#[test]
+fn a_negative_count_says_what_was_given() {
+    let e = rejected(
+        "negative-harmonics",
+        "name = \"t\"\n[continuation]\nharmonics = -3\n",
+        3,
+        "continuation.harmonics",
+    );
+    assert!(e.contains("got -3"), "{e}");
+}
+
+#[test]
+fn counts_that_size_work_have_upper_bounds() {
+    let e = rejected(
+        "max-points",
+        "name = \"t\"\n[continuation.periodic]\nmax_points = 4000000000000000000\n",
+        3,
+        "continuation.periodic.max_points",
+    );
+    assert!(e.contains("2..=100000"), "{e}");
+    rejected(
+        "iterations",
+        "name = \"t\"\n[continuation.equilibrium]\nmax_iterations = 1000000\n",
+        3,
+        "continuation.equilibrium.max_iterations",
+    );
+    rejected(
+        "cells",
+        "name = \"t\"\nkind = \"stability_map\"\n[map]\nx_count = 10000\ny_count = 401\n",
+        5,
+        "map.y_count",
+    );
+    rejected(
+        "max-harmonics",
+        "name = \"t\"\n[continuation]\nharmonics = \"auto\"\nmax_harmonics = 65\n",
+        4,
+        "continuation.max_harmonics",
+    );
+}
+
+#[test]
+fn check_refuses_what_a_run_refuses_before_work() {
+    // The stiffness s = sigma / ro^2 overflows: blamed on ro, the key given.
+    let e = rejected(
+        "tiny-ro",
+        "name = \"t\"\n[model]\nro = 1e-300\n",
+        3,
+        "model.ro",
+    );
+    assert!(e.contains("task 0"), "{e}");
+    let e = rejected(
+        "long-name",
+        &format!("name = \"{}\"\n", "n".repeat(300)),
+        1,
+        "name",
+    );
+    assert!(e.contains("at most 200"), "{e}");
+    // A task whose start has no unique fixed point (three at xc = -0.7 with
+    // sigma = 0.001): blamed on its swept value.
+    let e = rejected(
+        "non-unique-start",
+        "name = \"t\"\n[continuation]\nstart = -0.7\n[sweep]\nsigma = [\n  3.4,\n  0.001,\n]\n",
+        7,
+        "sweep.sigma",
+    );
+    assert!(e.contains("task 1") && e.contains("no unique fixed point"), "{e}");
+    rejected(
+        "cycle-start-outside-its-range",
+        "name = \"t\"\nkind = \"forced\"\n[model]\nomega = 2.0\nxc = -1.0\n\
+         [[forced.start]]\nfrom = \"cycle\"\ncycle = \"small\"\nrange = [-1.8, -1.2]\n",
+        6,
+        "forced.start",
     );
 }
 

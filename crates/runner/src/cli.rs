@@ -12,7 +12,6 @@ use clap::{Parser, Subcommand};
 use crate::job;
 use crate::progress::Mode;
 use crate::run::{self, Options};
-use crate::tasks;
 
 /// Batch bifurcation continuation of the Ravve-Gottlieb-Yarnitzky traveling
 /// joint: equilibrium and periodic branches, regions I-VI, stability maps.
@@ -104,10 +103,6 @@ fn execute(path: &std::path::Path, options: &Options) -> ExitCode {
             return ExitCode::from(BAD_JOB);
         }
     };
-    if let Err(why) = tasks::preflight(&job, &tasks::tasks(&job)) {
-        eprintln!("error: {}: {why}", path.display());
-        return ExitCode::from(BAD_JOB);
-    }
     match run::run(&job, path, options) {
         Ok(summary) if summary.failures.is_empty() => {
             if options.progress != Mode::Quiet {

@@ -9,6 +9,7 @@ pub mod forced;
 pub mod job;
 pub mod manifest;
 pub mod outcome;
+pub mod preflight;
 pub mod progress;
 pub mod regions;
 pub mod run;

@@ -2,7 +2,7 @@
 //! of the `[sweep]` lists, first key outermost), each with its parameter set.
 
 use joint_model::family::Parameter;
-use joint_model::{FixedPoint, NormalizedParams};
+use joint_model::NormalizedParams;
 
 use crate::job::Job;
 
@@ -58,33 +58,6 @@ pub fn tasks(job: &Job) -> Vec<Task> {
         .collect()
 }
 
-/// Checks that every task of a branch job can start: a unique fixed point at the
-/// continuation's start value. Says which task cannot, before any work starts.
-pub fn preflight(job: &Job, tasks: &[Task]) -> Result<(), String> {
-    if job.kind.is_forced() {
-        return crate::forced::preflight(job, tasks);
-    }
-    let Some(c) = &job.continuation else {
-        return Ok(());
-    };
-    for t in tasks {
-        let p = c.parameter.set(t.params, c.start);
-        if let Err(e) = p.validate() {
-            return Err(format!("task {} ({}): {e}", t.id, t.label()));
-        }
-        if let Err(e) = FixedPoint::solve(&p) {
-            return Err(format!(
-                "task {} ({}): no start at {} = {}: {e}",
-                t.id,
-                t.label(),
-                c.parameter,
-                c.start
-            ));
-        }
-    }
-    Ok(())
-}
-
 #[cfg(test)]
 mod tests {
     use std::path::Path;
@@ -106,7 +79,7 @@ mod tests {
         assert_eq!(t[5].params.yc, 2.5);
         assert_eq!(t[5].params.zeta, 0.06);
         assert_eq!(t[5].id, 5);
-        assert!(preflight(&job, &t).is_ok());
+        assert!(crate::preflight::preflight(&job, &t).is_ok());
     }
 
     #[test]

@@ -5,6 +5,8 @@ use std::fmt;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
 
+use toml::de::{DeTable, DeValue};
+
 /// A job that cannot run, located in its file.
 #[derive(Debug, Clone, PartialEq)]
 pub struct JobError {
@@ -55,6 +57,46 @@ impl JobError {
             message,
         }
     }
+
+    /// An error about the value of the dotted `key` (its `element` when it is an
+    /// array), located by the key: at the value when the file gives it, else at the
+    /// nearest table above it that the file gives, else at the file's start (a
+    /// default value has no place of its own).
+    pub fn at_key(
+        file: &Path,
+        source: &str,
+        key: &str,
+        element: Option<usize>,
+        message: String,
+    ) -> Self {
+        let span = span_of(source, key, element).unwrap_or(0..0);
+        Self::at(file, source, span, Some(key.to_string()), message)
+    }
+}
+
+/// The span of the deepest value along `key` (then `element`) that `source` holds.
+fn span_of(source: &str, key: &str, element: Option<usize>) -> Option<Range<usize>> {
+    let document = DeTable::parse(source).ok()?;
+    let mut table = document.get_ref();
+    let mut found = None;
+    let mut names = key.split('.').peekable();
+    while let Some(name) = names.next() {
+        let Some((_, value)) = table.iter().find(|(k, _)| k.get_ref() == name) else {
+            break;
+        };
+        found = Some(value.span());
+        match value.get_ref() {
+            DeValue::Table(t) => table = t,
+            DeValue::Array(list) if names.peek().is_none() => {
+                return element
+                    .and_then(|i| list.get(i))
+                    .map(|v| v.span())
+                    .or(found);
+            }
+            _ => break,
+        }
+    }
+    found
 }
 
 impl fmt::Display for JobError {
@@ -133,6 +175,20 @@ mod tests {
         assert_eq!((e.line, e.column), (4, 5));
         assert_eq!(e.key.as_deref(), Some("model.physical.m"));
         assert_eq!(e.to_string(), "j.toml:4:5: key `model.physical.m`: bad");
+    }
+
+    #[test]
+    fn a_key_is_located_at_its_value_or_its_table() {
+        let src = "name = \"a\"\n[sweep]\nsigma = [3.4, 0.001]\n[continuation]\nrange = [-2.0, -1.0]\n";
+        let path = Path::new("j.toml");
+        let e = JobError::at_key(path, src, "sweep.sigma", Some(1), "bad".into());
+        assert_eq!((e.line, e.column), (3, 15));
+        assert_eq!(e.key.as_deref(), Some("sweep.sigma"));
+        let e = JobError::at_key(path, src, "continuation.start", None, "bad".into());
+        assert_eq!(e.line, 4, "the table of a default value");
+        let e = JobError::at_key(path, src, "model.ro", None, "bad".into());
+        assert_eq!((e.line, e.column), (1, 1), "a default table: the file's start");
+        assert_eq!(e.key.as_deref(), Some("model.ro"));
     }
 
     #[test]

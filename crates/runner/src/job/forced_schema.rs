@@ -9,7 +9,7 @@ use toml::Spanned;
 
 use super::forced::{CycleChoice, Direction, StartFrom, StateComponent};
 use super::resolved::FloquetChoice;
-use super::schema::{Field, StepsFile};
+use super::schema::{exact, Field, StepsFile};
 
 /// `[forced]`: the run, its initial states and its readings.
 #[derive(Debug, Clone, Default, Deserialize)]
@@ -43,16 +43,19 @@ pub struct ForcedFile {
 pub struct StartFile {
     pub from: Field<StartFrom>,
     /// `fixed_point`: the displacement from it, in units of ro.
+    #[serde(default, deserialize_with = "exact")]
     pub offset: Field<[f64; 4]>,
     /// `cycle`: which self-excited cycle.
     pub cycle: Field<CycleChoice>,
     /// `cycle`: where on it, as a fraction of its period.
     pub phase: Field<f64>,
     /// `cycle`: the xc range of the continuation that finds the cycles.
+    #[serde(default, deserialize_with = "exact")]
     pub range: Field<[f64; 2]>,
     /// `cycle`: harmonics of the cycles' HB.
     pub harmonics: Field<usize>,
     /// `state`: the relative state (u1, u2, u1', u2').
+    #[serde(default, deserialize_with = "exact")]
     pub state: Field<[f64; 4]>,
 }
 
@@ -108,6 +111,7 @@ pub struct GridFile {
 #[derive(Debug, Clone, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct AxisFile {
+    #[serde(default, deserialize_with = "exact")]
     pub range: Field<[f64; 2]>,
     pub count: Field<usize>,
 }
@@ -117,6 +121,7 @@ pub struct AxisFile {
 #[serde(deny_unknown_fields)]
 pub struct BranchFile {
     pub parameter: Field<Parameter>,
+    #[serde(default, deserialize_with = "exact")]
     pub range: Field<[f64; 2]>,
     pub harmonics: Field<usize>,
     pub floquet: Field<FloquetChoice>,

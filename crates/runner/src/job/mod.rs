@@ -13,9 +13,13 @@ use std::path::Path;
 pub use error::JobError;
 pub use resolved::Job;
 
-/// Reads, parses and checks the job file at `path`.
+/// Reads, parses and checks the job file at `path`: every value, then every check
+/// a run makes before work starts ([`crate::preflight`]), located in the file.
 pub fn load(path: &Path) -> Result<Job, JobError> {
     let source = std::fs::read_to_string(path)
         .map_err(|e| JobError::file(path, format!("cannot read the job file: {e}")))?;
-    resolve::resolve(path, &source)
+    let job = resolve::resolve(path, &source)?;
+    crate::preflight::preflight(&job, &crate::tasks::tasks(&job))
+        .map_err(|e| JobError::at_key(path, &source, &e.key, e.element, e.message))?;
+    Ok(job)
 }

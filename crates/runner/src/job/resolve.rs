@@ -27,8 +27,15 @@ const HARMONICS_LIMIT: usize = 64;
 const GRID_LIMIT: usize = 10_000;
 /// Most cells of one stability map (a few hundred MB of rows at most).
 const CELL_LIMIT: usize = 4_000_000;
+/// Longest job name: a folder name (255 bytes on common file systems) with room
+/// for the marks of a staging folder beside it.
+const NAME_LIMIT: usize = 200;
 /// Most tasks of one job.
 const TASK_LIMIT: usize = 100_000;
+/// Most points of one branch (a periodic point at 64 harmonics holds a few kB).
+const POINTS_LIMIT: usize = 100_000;
+/// Most Newton iterations of one corrector.
+const ITERATIONS_LIMIT: usize = 100;
 
 /// Parses and checks the job file `path` whose text is `source`.
 pub fn resolve(path: &Path, source: &str) -> Result<Job, JobError> {
@@ -96,6 +103,19 @@ fn at_least_one(v: usize) -> Result<(), String> {
     } else {
         Err("must be at least 1".into())
     }
+}
+
+/// A count in `lo..=hi`.
+fn count_in(v: usize, lo: usize, hi: usize) -> Result<(), String> {
+    if (lo..=hi).contains(&v) {
+        Ok(())
+    } else {
+        Err(format!("must lie in {lo}..={hi}, got {v}"))
+    }
+}
+
+fn iterations(v: usize) -> Result<(), String> {
+    count_in(v, 1, ITERATIONS_LIMIT)
 }
 
 fn at_least_two(v: usize) -> Result<(), String> {
@@ -202,6 +222,16 @@ impl Checker<'_> {
                 name.span(),
                 "name",
                 "must be a non-empty folder name of letters, digits, `_`, `-` and `.`",
+            ));
+        }
+        if name.get_ref().len() > NAME_LIMIT {
+            return Err(self.error(
+                name.span(),
+                "name",
+                format!(
+                    "must be at most {NAME_LIMIT} characters (a folder name), got {}",
+                    name.get_ref().len()
+                ),
             ));
         }
         let kind = file
@@ -418,20 +448,20 @@ impl Checker<'_> {
                 &file.max_iterations,
                 &k("max_iterations"),
                 default.max_iterations,
-                at_least_one,
+                iterations,
             )?,
             target_iterations: self.value(
                 &file.target_iterations,
                 &k("target_iterations"),
                 default.target_iterations,
-                at_least_one,
+                iterations,
             )?,
             max_angle: self.value(&file.max_angle, &k("max_angle"), default.max_angle, angle)?,
             max_points: self.value(
                 &file.max_points,
                 &k("max_points"),
                 default.max_points,
-                at_least_two,
+                |n| count_in(n, 2, POINTS_LIMIT),
             )?,
             start_amplitude,
         })
@@ -445,7 +475,21 @@ impl Checker<'_> {
             d.parameter,
             |p| parameter_value(p, p.get(&Model::default().params())),
         )?;
-        let range = self.range(&file.range, "continuation.range", d.range, |v| {
+        let default_range = match (Continuation::default_range(parameter), given(&file.range)) {
+            (Some(r), _) => r,
+            (None, Some(_)) => d.range,
+            (None, None) => {
+                let span = given(&file.parameter).map_or(0..0, |p| p.span());
+                return Err(self.error(
+                    span,
+                    "continuation.range",
+                    format!(
+                        "parameter = \"{parameter}\" has no default range: give `range = [min, max]`"
+                    ),
+                ));
+            }
+        };
+        let range = self.range(&file.range, "continuation.range", default_range, |v| {
             parameter_value(parameter, v)
         })?;
         let start = self.value(&file.start, "continuation.start", range[0], |v| {
@@ -474,13 +518,7 @@ impl Checker<'_> {
             &file.max_harmonics,
             "continuation.max_harmonics",
             d.max_harmonics,
-            |n| {
-                if (5..=HARMONICS_LIMIT).contains(&n) {
-                    Ok(())
-                } else {
-                    Err(format!("must lie in 5..={HARMONICS_LIMIT}, got {n}"))
-                }
-            },
+            |n| count_in(n, 5, HARMONICS_LIMIT),
         )?;
         Ok(Continuation {
             parameter,
@@ -528,14 +566,19 @@ impl Checker<'_> {
             MapPlane::SRo => (positive, positive),
         };
         let x_count = self.value(&file.x_count, "map.x_count", d.x_count, grid_count)?;
-        // With a default side (121) the product stays below the limit.
-        let y_count = self.value(&file.y_count, "map.y_count", d.y_count, |n| {
-            grid_count(n)?;
-            match n.checked_mul(x_count) {
-                Some(cells) if cells <= CELL_LIMIT => Ok(()),
-                _ => Err(format!("x_count * y_count must be at most {CELL_LIMIT}")),
-            }
-        })?;
+        let y_count = self.value(&file.y_count, "map.y_count", d.y_count, grid_count)?;
+        // On the counts as they run, defaults included; blamed on a count given.
+        if x_count * y_count > CELL_LIMIT {
+            let (key, span) = given(&file.y_count)
+                .map(|f| ("map.y_count", f.span()))
+                .or_else(|| given(&file.x_count).map(|f| ("map.x_count", f.span())))
+                .unwrap_or(("map.y_count", 0..0));
+            return Err(self.error(
+                span,
+                key,
+                format!("x_count * y_count must be at most {CELL_LIMIT}, got {}", x_count * y_count),
+            ));
+        }
         Ok(Map {
             plane,
             x_range: self.range(&file.x_range, "map.x_range", d.x_range, x_ends)?,

@@ -68,11 +68,18 @@ impl<'de> Deserialize<'de> for HarmonicsChoice {
                 f.write_str("a number of harmonics (an integer) or \"auto\"")
             }
             fn visit_i64<E: de::Error>(self, v: i64) -> Result<Self::Value, E> {
-                // The range (n >= 1) is checked with the value's place in the file.
-                Ok(HarmonicsChoice::Fixed(usize::try_from(v).unwrap_or(0)))
+                // The upper limit is checked with the value's place in the file; a
+                // negative count has no usize to carry it there, so say it here.
+                usize::try_from(v).map(HarmonicsChoice::Fixed).map_err(|_| {
+                    E::custom(format!(
+                        "must be a positive integer or \"auto\", got {v}"
+                    ))
+                })
             }
             fn visit_u64<E: de::Error>(self, v: u64) -> Result<Self::Value, E> {
-                Ok(HarmonicsChoice::Fixed(usize::try_from(v).unwrap_or(0)))
+                Ok(HarmonicsChoice::Fixed(
+                    usize::try_from(v).unwrap_or(usize::MAX),
+                ))
             }
             fn visit_str<E: de::Error>(self, v: &str) -> Result<Self::Value, E> {
                 if v == "auto" {
@@ -271,8 +278,8 @@ impl Default for Continuation {
     fn default() -> Self {
         Self {
             parameter: Parameter::Xc,
-            range: [-1.8, -0.3],
-            start: -1.8,
+            range: XC_RANGE,
+            start: XC_RANGE[0],
             harmonics: HarmonicsChoice::Fixed(5),
             auto_tolerance: 1e-4,
             max_harmonics: 15,
@@ -283,6 +290,18 @@ impl Default for Continuation {
             equilibrium: Steps::equilibrium(),
             periodic: Steps::periodic(),
         }
+    }
+}
+
+/// The default xc range: the paper's Figures 4-7.
+const XC_RANGE: [f64; 2] = [-1.8, -0.3];
+
+impl Continuation {
+    /// The range a continuation in `p` takes when the job gives none: only xc has
+    /// one, the paper's Section 4 study (regions I-VI at yc = 2). The other
+    /// parameters have no range that suits every job, so a job must give it.
+    pub fn default_range(p: Parameter) -> Option<[f64; 2]> {
+        (p == Parameter::Xc).then_some(XC_RANGE)
     }
 }
 

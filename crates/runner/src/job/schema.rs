@@ -3,7 +3,8 @@
 //! live in [`super::resolved`], the checks in [`super::resolve`].
 
 use joint_model::family::Parameter;
-use serde::Deserialize;
+use serde::de::Error as _;
+use serde::{Deserialize, Deserializer};
 use toml::Spanned;
 
 use super::forced_schema::ForcedFile;
@@ -11,6 +12,24 @@ use super::resolved::{FloquetChoice, HarmonicsChoice, JobKind, MapPlane, PhaseCh
 
 /// A value with its byte span in the job file.
 pub type Field<T> = Option<Spanned<T>>;
+
+/// Reads an optional array of exactly `N` numbers (a range, a state). Serde reads
+/// a fixed-length array as its first `N` elements and drops the rest; a list of
+/// another length is refused here instead, at the list's place in the file. Use as
+/// `#[serde(default, deserialize_with = "exact")]` on a `Field<[f64; N]>`.
+pub fn exact<'de, D: Deserializer<'de>, const N: usize>(
+    d: D,
+) -> Result<Field<[f64; N]>, D::Error> {
+    let Some(list) = Option::<Spanned<Vec<f64>>>::deserialize(d)? else {
+        return Ok(None);
+    };
+    let span = list.span();
+    let values = list.into_inner();
+    let given = values.len();
+    <[f64; N]>::try_from(values)
+        .map(|a| Some(Spanned::new(span, a)))
+        .map_err(|_| D::Error::custom(format!("expected an array of {N} numbers, got {given}")))
+}
 
 /// The whole job file.
 #[derive(Debug, Clone, Deserialize)]
@@ -81,6 +100,7 @@ pub struct PhysicalFile {
 #[serde(deny_unknown_fields)]
 pub struct ContinuationFile {
     pub parameter: Field<Parameter>,
+    #[serde(default, deserialize_with = "exact")]
     pub range: Field<[f64; 2]>,
     pub start: Field<f64>,
     pub harmonics: Field<HarmonicsChoice>,
@@ -117,8 +137,10 @@ pub struct StepsFile {
 #[serde(deny_unknown_fields)]
 pub struct MapFile {
     pub plane: Field<MapPlane>,
+    #[serde(default, deserialize_with = "exact")]
     pub x_range: Field<[f64; 2]>,
     pub x_count: Field<usize>,
+    #[serde(default, deserialize_with = "exact")]
     pub y_range: Field<[f64; 2]>,
     pub y_count: Field<usize>,
 }
