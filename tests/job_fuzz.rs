@@ -15,6 +15,7 @@ mod common;
 
 use std::path::Path;
 use std::process::{Command, ExitStatus, Stdio};
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
 use proptest::prelude::*;
@@ -58,7 +59,12 @@ fn render(lines: &[Line]) -> String {
 /// A key present with probability `p`.
 fn key(table: &str, name: &str, value: BoxedStrategy<String>, p: f64) -> BoxedStrategy<Lines> {
     let (table, name) = (table.to_string(), name.to_string());
-    prop::option::weighted(p, value)
+    let value = if p < 1.0 {
+        prop::option::weighted(p, value).boxed()
+    } else {
+        value.prop_map(Some).boxed()
+    };
+    value
         .prop_map(move |v| {
             v.map(|v| vec![(table.clone(), name.clone(), v)])
                 .unwrap_or_default()
@@ -558,20 +564,31 @@ fn generated_jobs_keep_the_exit_code_and_output_promises() {
     };
     let dir = scratch("fuzz");
     let mut runner = TestRunner::new(config);
+    let codes: [AtomicUsize; 3] = Default::default();
     let result = runner.run(&(job(), prop::bool::ANY), |(text, two)| {
         case(&dir, &text, if two { "2" } else { "1" })
-            .map(|_| ())
+            .map(|c| {
+                codes[c as usize].fetch_add(1, Ordering::Relaxed);
+            })
             .map_err(|e| TestCaseError::fail(format!("{e}\n--- job.toml ---\n{text}")))
     });
     if let Err(e) = result {
         panic!("{e}");
     }
+    let [ok, failed, refused] = codes.map(|c| c.into_inner());
+    eprintln!("{cases} jobs: {ok} exit 0, {failed} exit 1, {refused} exit 2");
+    // The generator must reach the numerics, not only the checks.
+    assert!(
+        ok + failed >= refused / 2,
+        "too few jobs ran: {ok} + {failed} of {cases}"
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
 /// Admissible jobs that once killed the process (issue 9): the fixed point stops
-/// being unique inside the range, which a branch walks into. Each ends as a run,
-/// exit 0 or 1, with its folder; none panics.
+/// being unique inside the range (near xc = -0.7 with sigma = 0.001), which the
+/// equilibrium branch walks into. Each ends as a run, exit 0 or 1, with its
+/// folder; none panics. Short periodic branches: the equilibria are what matter.
 #[test]
 fn jobs_that_walk_into_a_non_unique_fixed_point_end_as_runs() {
     let dir = scratch("non-unique");
@@ -581,7 +598,8 @@ fn jobs_that_walk_into_a_non_unique_fixed_point_end_as_runs() {
         "name = \"w\"\n[sweep]\nsigma = [3.4, 0.001]\n",
     ];
     for text in jobs {
-        match case(&dir, &format!("{text}[output]\nplots = false\n"), "2") {
+        let budget = "[continuation.periodic]\nmax_points = 20\n[output]\nplots = false\n";
+        match case(&dir, &format!("{text}{budget}"), "2") {
             Ok(code) => assert!(code < 2, "refused:\n{text}"),
             Err(e) => panic!("{e}\n--- job.toml ---\n{text}"),
         }
