@@ -267,7 +267,10 @@ fn check_refuses_what_a_run_refuses_before_work() {
         7,
         "sweep.sigma",
     );
-    assert!(e.contains("task 1") && e.contains("no unique fixed point"), "{e}");
+    assert!(
+        e.contains("task 1") && e.contains("no unique fixed point"),
+        "{e}"
+    );
     rejected(
         "cycle-start-outside-its-range",
         "name = \"t\"\nkind = \"forced\"\n[model]\nomega = 2.0\nxc = -1.0\n\

@@ -91,7 +91,7 @@ fn bad_number() -> BoxedStrategy<String> {
 
 /// A number in `lo..hi` mostly, an inadmissible one sometimes.
 fn real(lo: f64, hi: f64) -> BoxedStrategy<String> {
-    prop_oneof![12 => (lo..hi).prop_map(float), 1 => bad_number()].boxed()
+    prop_oneof![40 => (lo..hi).prop_map(float), 1 => bad_number()].boxed()
 }
 
 /// A count in `lo..=hi` mostly, an inadmissible or huge one sometimes.
@@ -106,19 +106,19 @@ fn count(lo: u64, hi: u64) -> BoxedStrategy<String> {
         "\"x\"",
     ])
     .prop_map(String::from);
-    prop_oneof![12 => (lo..=hi).prop_map(|n| n.to_string()), 1 => bad].boxed()
+    prop_oneof![40 => (lo..=hi).prop_map(|n| n.to_string()), 1 => bad].boxed()
 }
 
 /// One of `options` (quoted) mostly, an unknown one sometimes.
 fn choice(options: &[&'static str]) -> BoxedStrategy<String> {
     let good = prop::sample::select(options.to_vec()).prop_map(|o| format!("\"{o}\""));
-    prop_oneof![12 => good, 1 => Just("\"bogus\"".to_string())].boxed()
+    prop_oneof![40 => good, 1 => Just("\"bogus\"".to_string())].boxed()
 }
 
 /// `[lo, hi]` with `lo` in `lo_range` and width in `width`; sometimes reversed,
 /// empty, or of the wrong length.
 fn pair(lo_range: (f64, f64), width: (f64, f64)) -> BoxedStrategy<String> {
-    (lo_range.0..lo_range.1, width.0..width.1, 0..16_u8)
+    (lo_range.0..lo_range.1, width.0..width.1, 0..40_u8)
         .prop_map(|(lo, w, bad)| pair_text(lo, lo + w, bad))
         .boxed()
 }
@@ -145,8 +145,11 @@ fn quad(scale: f64) -> BoxedStrategy<String> {
         .boxed()
 }
 
+/// A parameter, the interval of its lower range end and of a range's width.
+type Span = (&'static str, (f64, f64), (f64, f64));
+
 /// The parameters of a continuation or a sweep: a quick admissible span of each.
-const SPANS: [(&str, (f64, f64), (f64, f64)); 8] = [
+const SPANS: [Span; 8] = [
     ("xc", (-2.2, -0.4), (0.05, 0.6)),
     ("yc", (1.5, 2.8), (0.05, 0.5)),
     ("sigma", (1.0, 6.0), (0.1, 2.0)),
@@ -207,7 +210,7 @@ fn continuation() -> BoxedStrategy<Lines> {
         let (name, lo, width) = SPANS[i];
         (
             prop::bool::weighted(0.8),
-            prop::option::weighted(0.85, (lo.0..lo.1, width.0..width.1, 0..16_u8)),
+            prop::option::weighted(0.85, (lo.0..lo.1, width.0..width.1, 0..40_u8)),
             prop::option::weighted(0.2, 0.0..1.0_f64),
         )
             .prop_map(move |(named, range, start)| {
@@ -304,9 +307,19 @@ fn forced(kind: &str) -> BoxedStrategy<Lines> {
         key("[forced.lyapunov]", "renormalizations", count(2, 30), 0.9),
         key("[forced.lyapunov]", "blocks", count(2, 5), 0.6),
         key("[forced.classify]", "max_period", count(1, 16), 0.3),
-        key("[forced.classify]", "recurrence_tolerance", real(1e-7, 1e-3), 0.1),
+        key(
+            "[forced.classify]",
+            "recurrence_tolerance",
+            real(1e-7, 1e-3),
+            0.1,
+        ),
         key("[forced.classify]", "max_curves", count(1, 4), 0.1),
-        key("[forced.section]", "component", choice(&["u1", "u2", "v1", "v2"]), 0.2),
+        key(
+            "[forced.section]",
+            "component",
+            choice(&["u1", "u2", "v1", "v2"]),
+            0.2,
+        ),
         key("[forced.spectrum]", "peaks", count(0, 8), 0.1),
         (0..3_usize)
             .prop_flat_map(|n| (0..n).map(forced_start).collect::<Vec<_>>())
@@ -315,15 +328,35 @@ fn forced(kind: &str) -> BoxedStrategy<Lines> {
     ];
     match kind {
         "forced_map" => keys.extend([
-            key("[forced.grid.omega]", "range", pair((1.5, 2.0), (0.1, 0.5)), 0.9),
+            key(
+                "[forced.grid.omega]",
+                "range",
+                pair((1.5, 2.0), (0.1, 0.5)),
+                0.9,
+            ),
             key("[forced.grid.omega]", "count", count(2, 3), 0.9),
-            key("[forced.grid.eps]", "range", pair((0.0, 1e-5), (1e-6, 1e-5)), 0.3),
+            key(
+                "[forced.grid.eps]",
+                "range",
+                pair((0.0, 1e-5), (1e-6, 1e-5)),
+                0.3,
+            ),
             key("[forced.grid.eps]", "count", count(2, 3), 0.3),
             key("[forced.grid]", "section_points", count(0, 30), 0.2),
         ]),
         "forced_branch" => keys.extend([
-            key("[forced.branch]", "parameter", choice(&["eps", "omega"]), 0.95),
-            key("[forced.branch]", "range", pair((0.0, 2.0), (0.1, 1.0)), 0.9),
+            // A range that holds the model's value, mostly.
+            prop_oneof![
+                Just(("eps", (0.0, 5e-6), (2e-5, 4e-5))),
+                Just(("omega", (1.2, 1.5), (1.0, 1.5))),
+            ]
+            .prop_flat_map(|(p, lo, w)| {
+                all(vec![
+                    key("[forced.branch]", "parameter", choice(&[p]), 0.95),
+                    key("[forced.branch]", "range", pair(lo, w), 0.9),
+                ])
+            })
+            .boxed(),
             key("[forced.branch]", "harmonics", count(1, 7), 0.5),
             key("[forced.branch.steps]", "max_points", count(2, 30), 0.95),
         ]),
@@ -350,30 +383,34 @@ fn sweep(forced: bool) -> BoxedStrategy<Lines> {
     );
     let mut options = vec![one.clone().boxed(), one.boxed()];
     if forced {
-        options.push(key("[sweep]", "omega", Just("[1.6, 2.2]".to_string()).boxed(), 1.0));
+        options.push(key(
+            "[sweep]",
+            "omega",
+            Just("[1.6, 2.2]".to_string()).boxed(),
+            1.0,
+        ));
     }
     let indices: Vec<usize> = (0..options.len()).collect();
-    prop::option::weighted(0.3, prop::sample::subsequence(indices, 1..=2)).prop_flat_map(
-        move |pick| {
+    prop::option::weighted(0.3, prop::sample::subsequence(indices, 1..=2))
+        .prop_flat_map(move |pick| {
             let chosen: Vec<_> = pick
                 .unwrap_or_default()
                 .into_iter()
                 .map(|i| options[i].clone())
                 .collect();
             all(chosen)
-        },
-    )
-    .prop_map(|mut lines: Lines| {
-        // Two picks of the same key: keep the first.
-        let mut seen = Vec::new();
-        lines.retain(|(_, k, _)| {
-            let fresh = !seen.contains(k);
-            seen.push(k.clone());
-            fresh
-        });
-        lines
-    })
-    .boxed()
+        })
+        .prop_map(|mut lines: Lines| {
+            // Two picks of the same key: keep the first.
+            let mut seen = Vec::new();
+            lines.retain(|(_, k, _)| {
+                let fresh = !seen.contains(k);
+                seen.push(k.clone());
+                fresh
+            });
+            lines
+        })
+        .boxed()
 }
 
 fn output(kind: &str) -> BoxedStrategy<Lines> {
@@ -382,7 +419,14 @@ fn output(kind: &str) -> BoxedStrategy<Lines> {
         "stability_map" => &["stability_map", "boundaries"],
         "forced_map" => &["classification", "poincare"],
         "forced_branch" => &["cycles", "special_points"],
-        _ => &["timeseries", "poincare", "spectrum", "peaks", "classification", "lyapunov"],
+        _ => &[
+            "timeseries",
+            "poincare",
+            "spectrum",
+            "peaks",
+            "classification",
+            "lyapunov",
+        ],
     };
     let list = prop::sample::subsequence(tables.to_vec(), 0..=tables.len())
         .prop_map(|t| {
@@ -420,7 +464,11 @@ fn job() -> BoxedStrategy<String> {
         1 => Just(format!("\"{}\"", "n".repeat(300))),
     ]
     .boxed();
-    (prop::sample::select(kinds), name, prop::bool::weighted(0.02))
+    (
+        prop::sample::select(kinds),
+        name,
+        prop::bool::weighted(0.02),
+    )
         .prop_flat_map(|(kind, name, typo)| {
             let forced_kind = kind.starts_with("forced");
             let mut parts = vec![

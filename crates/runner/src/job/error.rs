@@ -179,7 +179,8 @@ mod tests {
 
     #[test]
     fn a_key_is_located_at_its_value_or_its_table() {
-        let src = "name = \"a\"\n[sweep]\nsigma = [3.4, 0.001]\n[continuation]\nrange = [-2.0, -1.0]\n";
+        let src =
+            "name = \"a\"\n[sweep]\nsigma = [3.4, 0.001]\n[continuation]\nrange = [-2.0, -1.0]\n";
         let path = Path::new("j.toml");
         let e = JobError::at_key(path, src, "sweep.sigma", Some(1), "bad".into());
         assert_eq!((e.line, e.column), (3, 15));
@@ -187,7 +188,11 @@ mod tests {
         let e = JobError::at_key(path, src, "continuation.start", None, "bad".into());
         assert_eq!(e.line, 4, "the table of a default value");
         let e = JobError::at_key(path, src, "model.ro", None, "bad".into());
-        assert_eq!((e.line, e.column), (1, 1), "a default table: the file's start");
+        assert_eq!(
+            (e.line, e.column),
+            (1, 1),
+            "a default table: the file's start"
+        );
         assert_eq!(e.key.as_deref(), Some("model.ro"));
     }
 

@@ -576,7 +576,10 @@ impl Checker<'_> {
             return Err(self.error(
                 span,
                 key,
-                format!("x_count * y_count must be at most {CELL_LIMIT}, got {}", x_count * y_count),
+                format!(
+                    "x_count * y_count must be at most {CELL_LIMIT}, got {}",
+                    x_count * y_count
+                ),
             ));
         }
         Ok(Map {

@@ -71,9 +71,7 @@ impl<'de> Deserialize<'de> for HarmonicsChoice {
                 // The upper limit is checked with the value's place in the file; a
                 // negative count has no usize to carry it there, so say it here.
                 usize::try_from(v).map(HarmonicsChoice::Fixed).map_err(|_| {
-                    E::custom(format!(
-                        "must be a positive integer or \"auto\", got {v}"
-                    ))
+                    E::custom(format!("must be a positive integer or \"auto\", got {v}"))
                 })
             }
             fn visit_u64<E: de::Error>(self, v: u64) -> Result<Self::Value, E> {

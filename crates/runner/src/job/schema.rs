@@ -17,9 +17,7 @@ pub type Field<T> = Option<Spanned<T>>;
 /// a fixed-length array as its first `N` elements and drops the rest; a list of
 /// another length is refused here instead, at the list's place in the file. Use as
 /// `#[serde(default, deserialize_with = "exact")]` on a `Field<[f64; N]>`.
-pub fn exact<'de, D: Deserializer<'de>, const N: usize>(
-    d: D,
-) -> Result<Field<[f64; N]>, D::Error> {
+pub fn exact<'de, D: Deserializer<'de>, const N: usize>(d: D) -> Result<Field<[f64; N]>, D::Error> {
     let Some(list) = Option::<Spanned<Vec<f64>>>::deserialize(d)? else {
         return Ok(None);
     };
