@@ -15,7 +15,6 @@ use crate::merge;
 use crate::progress::Mode;
 use crate::run::{self, Options, RunError, Summary};
 use crate::shard::Shard;
-use crate::tasks;
 
 /// Batch bifurcation continuation of the Ravve-Gottlieb-Yarnitzky traveling
 /// joint: equilibrium and periodic branches, regions I-VI, stability maps,
@@ -169,10 +168,6 @@ fn execute(path: &Path, options: &Options) -> ExitCode {
             return ExitCode::from(BAD_JOB);
         }
     };
-    if let Err(why) = tasks::preflight(&job, &tasks::tasks(&job)) {
-        eprintln!("error: {}: {why}", path.display());
-        return ExitCode::from(BAD_JOB);
-    }
     report(run::run(&job, path, options), options)
 }
 

@@ -17,6 +17,7 @@ pub mod manifest;
 pub mod merge;
 pub mod outcome;
 pub mod part;
+pub mod preflight;
 pub mod progress;
 pub mod read;
 pub mod regions;
