@@ -8,6 +8,7 @@ use joint_model::stability::Stability;
 
 use crate::job::resolved::{Job, MapPlane, TableName};
 use crate::outcome::{Outcome, TaskOutcome};
+use crate::regions::travel::{self, CycleStop, EquilibriumStop};
 use crate::regions::Region;
 use crate::study::branches::BranchStudy;
 use crate::study::map::MapStudy;
@@ -126,7 +127,7 @@ pub fn build(job: &Job, outcomes: &[TaskOutcome]) -> Vec<Table> {
 fn equilibria_columns() -> Vec<String> {
     let mut c: Vec<String> = ["parameter", "z1", "z2"].map(String::from).to_vec();
     c.extend(pairs("re", "im", STATE_DIM));
-    c.push("stable".into());
+    c.extend(["stable", "special"].map(String::from));
     c
 }
 
@@ -144,7 +145,17 @@ fn cycles_columns() -> Vec<String> {
     .map(String::from)
     .to_vec();
     c.extend(pairs("mod", "arg", STATE_DIM));
-    c.extend(["accuracy", "stable", "harmonics", "iterations", "step"].map(String::from));
+    c.extend(
+        [
+            "accuracy",
+            "stable",
+            "harmonics",
+            "iterations",
+            "step",
+            "special",
+        ]
+        .map(String::from),
+    );
     c
 }
 
@@ -193,32 +204,28 @@ fn padded(values: impl Iterator<Item = [f64; 2]>, count: usize) -> Vec<Cell> {
     cells
 }
 
+/// The equilibrium branch in the order of travel, its Hopf points and folds
+/// among the points (with their rest point; eigenvalues and stability are left
+/// empty there, where a pair or a real eigenvalue sits on the imaginary axis).
 fn equilibria(t: &TaskOutcome) -> Vec<Vec<Cell>> {
     let Some((study, _)) = branches(t) else {
         return Vec::new();
     };
-    study
-        .equilibrium
-        .points
-        .iter()
-        .map(|p| {
+    travel::equilibrium(&study.equilibrium)
+        .into_iter()
+        .map(|stop| {
             let mut row = key(t);
-            row.push(Cell::Float(p.lambda));
-            row.extend(p.x.iter().take(2).map(|v| Cell::Float(*v)));
-            row.extend(padded(
-                p.eigenvalues.iter().map(|l| [l.re, l.im]),
-                STATE_DIM,
-            ));
-            row.push(Cell::Bool(p.stable));
+            row.push(Cell::Float(stop.lambda()));
+            row.extend(stop.x().iter().take(2).map(|v| Cell::Float(*v)));
+            let (eigenvalues, stable, special) = match stop {
+                EquilibriumStop::Point(p) => (&p.eigenvalues[..], Cell::Bool(p.stable), ""),
+                EquilibriumStop::Hopf(_) => (&[][..], Cell::Empty, "hopf"),
+                EquilibriumStop::Fold(_) => (&[][..], Cell::Empty, "fold"),
+            };
+            row.extend(padded(eigenvalues.iter().map(|l| [l.re, l.im]), STATE_DIM));
+            row.extend([stable, text(special)]);
             row
         })
-        .collect()
-}
-
-/// The segment of each point: the number of special points before it.
-fn segments(branch: &PeriodicBranch) -> Vec<usize> {
-    (0..branch.points.len())
-        .map(|i| branch.special.iter().filter(|s| s.after_point < i).count())
         .collect()
 }
 
@@ -240,10 +247,24 @@ fn periodic(t: &TaskOutcome) -> Vec<(usize, usize, &PeriodicBranch)> {
     }
 }
 
+/// The periodic branches in the order of travel, each located special point
+/// among the points as the cycle located there (a return to an equilibrium has
+/// none and is only in `special_points.csv`). A special point ends its segment.
 fn cycles(t: &TaskOutcome) -> Vec<Vec<Cell>> {
     let mut rows = Vec::new();
     for (id, harmonics, branch) in periodic(t) {
-        for (p, segment) in branch.points.iter().zip(segments(branch)) {
+        let mut segment = 0;
+        for stop in travel::cycle(branch) {
+            let (p, special) = match stop {
+                CycleStop::Point(p) => (p, ""),
+                CycleStop::Special(s) => match &s.point {
+                    Some(p) => (p, kind_name(s.kind)),
+                    None => {
+                        segment += 1;
+                        continue;
+                    }
+                },
+            };
             let mut row = key(t);
             row.extend([
                 int(id),
@@ -261,7 +282,9 @@ fn cycles(t: &TaskOutcome) -> Vec<Vec<Cell>> {
                 int(harmonics),
                 int(p.iterations),
                 Cell::Float(p.step),
+                text(special),
             ]);
+            segment += usize::from(!special.is_empty());
             rows.push(row);
         }
     }
@@ -280,11 +303,12 @@ fn kind_name(kind: SpecialKind) -> &'static str {
 }
 
 /// A `branch_end` row's parameter and details, unless the branch returned to an
-/// equilibrium (that is its own special point).
-fn branch_end(end: &BranchEnd) -> Option<(f64, Cell)> {
+/// equilibrium (that is its own special point); `last` is the parameter of the
+/// branch's last point, where it ends when the point budget ran out.
+fn branch_end(end: &BranchEnd, last: Option<f64>) -> Option<(f64, Cell)> {
     let (lambda, reason) = match end {
         BranchEnd::ParameterRange { lambda } => (*lambda, text("parameter_range")),
-        BranchEnd::MaxPoints => (f64::NAN, text("max_points")),
+        BranchEnd::MaxPoints => (last.unwrap_or(f64::NAN), text("max_points")),
         BranchEnd::Failed { lambda, reason } => (*lambda, Cell::Text(format!("failed: {reason}"))),
         BranchEnd::ReturnedToEquilibrium { .. } => return None,
     };
@@ -333,7 +357,8 @@ fn special_points(t: &TaskOutcome) -> Vec<Vec<Cell>> {
                 details,
             ));
         }
-        if let Some((lambda, details)) = branch_end(&branch.end) {
+        let last = branch.points.last().map(|p| p.lambda);
+        if let Some((lambda, details)) = branch_end(&branch.end, last) {
             let omega = branch
                 .points
                 .last()
@@ -376,7 +401,8 @@ fn equilibrium_special_points(t: &TaskOutcome, study: &BranchStudy) -> Vec<Vec<C
             Cell::Details(Vec::new()),
         ));
     }
-    if let Some((lambda, details)) = branch_end(&eq.end) {
+    let last = eq.points.last().map(|p| p.lambda);
+    if let Some((lambda, details)) = branch_end(&eq.end, last) {
         rows.push(row(0, "branch_end", lambda, Cell::Empty, details));
     }
     rows

@@ -54,6 +54,9 @@ pub struct Special {
 pub struct Equilibrium {
     pub parameter: f64,
     pub stable: bool,
+    /// A located Hopf point or fold: where the stability changes (its own
+    /// stability is not defined; it belongs to the pieces on both sides).
+    pub special: bool,
     /// |Im| of the eigenvalue with the largest real part: the frequency of the
     /// linearization's critical pair.
     pub linear_frequency: f64,
@@ -134,48 +137,63 @@ fn equilibrium(r: &Row) -> Equilibrium {
     Equilibrium {
         parameter: r.num("parameter"),
         stable: r.flag("stable"),
+        special: !r.text("special").is_empty(),
         linear_frequency: r.num("im1").abs(),
     }
 }
 
 /// The rows of one task's cycles cut at every change of branch or segment;
-/// `ro` gives the depth of cut of a row.
+/// `ro` gives the depth of cut of a row. A special point's row (it ends its
+/// segment) also starts the next segment of its branch, so the pieces meet
+/// there, and it takes no part in either piece's stability.
 fn pieces<'a>(rows: impl Iterator<Item = Row<'a>>, ro: impl Fn(&Row) -> f64) -> Vec<Piece> {
     let mut pieces: Vec<Piece> = Vec::new();
-    let mut stable_counts: Vec<usize> = Vec::new();
+    // Per piece: its stable points and its points that are not special.
+    let mut votes: Vec<(usize, usize)> = Vec::new();
+    let mut junction: Option<(i64, CyclePoint)> = None;
     for r in rows {
         let (branch, segment) = (r.int("branch"), r.int("segment"));
         let same = pieces
             .last()
             .is_some_and(|p| p.branch == branch && p.segment == segment);
         if !same {
+            let points = match junction.take() {
+                Some((b, p)) if b == branch => vec![p],
+                _ => Vec::new(),
+            };
             pieces.push(Piece {
                 branch,
                 segment,
                 stable: false,
-                points: Vec::new(),
+                points,
             });
-            stable_counts.push(0);
+            votes.push((0, 0));
         }
         let scale = ro(&r);
         let multiplier = |i: usize| {
             let (m, a) = (r.num(&format!("mod{i}")), r.num(&format!("arg{i}")));
             (m * a.cos(), m * a.sin())
         };
-        if let (Some(piece), Some(count)) = (pieces.last_mut(), stable_counts.last_mut()) {
-            piece.points.push(CyclePoint {
-                parameter: r.num("parameter"),
-                frequency: r.num("frequency"),
-                radii: [r.num("r1") / scale, r.num("r2") / scale],
-                biases: [r.num("b1") / scale, r.num("b2") / scale],
-                multipliers: std::array::from_fn(|i| multiplier(i + 1)),
-                accuracy: r.num("accuracy"),
-            });
-            *count += usize::from(r.flag("stable"));
+        let point = CyclePoint {
+            parameter: r.num("parameter"),
+            frequency: r.num("frequency"),
+            radii: [r.num("r1") / scale, r.num("r2") / scale],
+            biases: [r.num("b1") / scale, r.num("b2") / scale],
+            multipliers: std::array::from_fn(|i| multiplier(i + 1)),
+            accuracy: r.num("accuracy"),
+        };
+        if let (Some(piece), Some((stable, all))) = (pieces.last_mut(), votes.last_mut()) {
+            piece.points.push(point);
+            if r.text("special").is_empty() {
+                *stable += usize::from(r.flag("stable"));
+                *all += 1;
+            } else {
+                junction = Some((branch, point));
+            }
         }
     }
-    for (p, count) in pieces.iter_mut().zip(stable_counts) {
-        p.stable = 2 * count > p.points.len();
+    for (p, (stable, all)) in pieces.iter_mut().zip(votes) {
+        p.stable = 2 * stable > all;
     }
     pieces
 }
@@ -258,8 +276,13 @@ impl TaskBranches {
             .collect();
         for s in &self.special {
             if let (Some((a, b)), Some(j)) = (s.joins, self.junction(s, &value)) {
-                curves[a].1.push(j);
-                curves[b].1.insert(0, j);
+                // Pieces that already meet at a special point's row need no joint.
+                if curves[a].1.last() != Some(&j) {
+                    curves[a].1.push(j);
+                }
+                if curves[b].1.first() != Some(&j) {
+                    curves[b].1.insert(0, j);
+                }
             }
         }
         curves
@@ -272,7 +295,7 @@ impl TaskBranches {
         for e in &self.equilibria {
             let p = (e.parameter, value(e));
             match curves.last_mut() {
-                Some((stable, points)) if *stable == e.stable => points.push(p),
+                Some((stable, points)) if *stable == e.stable || e.special => points.push(p),
                 Some((_, points)) => {
                     let joint = points.last().copied();
                     curves.push((e.stable, joint.into_iter().chain([p]).collect()));
