@@ -45,13 +45,13 @@ fn same_tables_on_one_and_two_threads_with_documented_headers() {
 
     assert_eq!(
         header(&one, "equilibria"),
-        documented("task,yc,parameter,z1,z2,re1,im1,re2,im2,re3,im3,re4,im4,stable")
+        documented("task,yc,parameter,z1,z2,re1,im1,re2,im2,re3,im3,re4,im4,stable,special")
     );
     assert_eq!(
         header(&one, "cycles"),
         documented(
             "task,yc,branch,segment,parameter,frequency,r1,r2,b1,b2,\
-             mod1,arg1,mod2,arg2,mod3,arg3,mod4,arg4,accuracy,stable,harmonics,iterations,step"
+             mod1,arg1,mod2,arg2,mod3,arg3,mod4,arg4,accuracy,stable,harmonics,iterations,step,special"
         )
     );
     assert_eq!(
@@ -121,9 +121,15 @@ fn a_failed_branch_exits_1_and_the_other_tasks_still_finish() {
     assert_eq!(manifest["tasks"][1]["status"], "failed");
     let cycles = Csv::read(&out.join("cycles.csv"));
     // The first branch never returned to the second Hopf point, so a second
-    // branch was started there; both ran out of points.
-    assert_eq!(cycles.rows_where("task", "1").len(), 60);
-    assert_eq!(cycles.rows_where("branch", "2").len(), 30);
+    // branch was started there; both ran out of points (the rows of located
+    // special points come on top).
+    let computed = |column: &str, value: &str| {
+        let special = cycles.column("special");
+        let rows = cycles.rows_where(column, value);
+        rows.iter().filter(|r| r[special].is_empty()).count()
+    };
+    assert_eq!(computed("task", "1"), 60);
+    assert_eq!(computed("branch", "2"), 30);
     assert_eq!(
         Csv::read(&out.join("regions.csv"))
             .rows_where("task", "0")
