@@ -112,11 +112,12 @@ pub fn read(job: &Job, tables: &[Table]) -> Vec<TaskBranches> {
                     }
                 })
             });
+            let special = special.map_or_else(Vec::new, |v| specials(v.task(key.id), &pieces));
             TaskBranches {
                 equilibria: equilibria.map_or_else(Vec::new, |v| {
-                    v.task(key.id).map(|r| equilibrium(&r)).collect()
+                    v.task(key.id).map(|r| equilibrium(&r, &special)).collect()
                 }),
-                special: special.map_or_else(Vec::new, |v| specials(v.task(key.id), &pieces)),
+                special,
                 regions: regions.map_or_else(Vec::new, |v| {
                     v.task(key.id)
                         .map(|r| Band {
@@ -133,12 +134,18 @@ pub fn read(job: &Job, tables: &[Table]) -> Vec<TaskBranches> {
         .collect()
 }
 
-fn equilibrium(r: &Row) -> Equilibrium {
+/// A row of `equilibria.csv`. A Hopf point's row has no eigenvalues: its
+/// linear frequency is the Hopf frequency of `special_points.csv`.
+fn equilibrium(r: &Row, special: &[Special]) -> Equilibrium {
+    let parameter = r.num("parameter");
+    let hopf = special
+        .iter()
+        .find(|s| s.joins.is_none() && s.label == "H" && s.parameter == parameter);
     Equilibrium {
-        parameter: r.num("parameter"),
+        parameter,
         stable: r.flag("stable"),
         special: !r.text("special").is_empty(),
-        linear_frequency: r.num("im1").abs(),
+        linear_frequency: hopf.map_or_else(|| r.num("im1").abs(), |h| h.frequency),
     }
 }
 
