@@ -130,6 +130,20 @@ fn a_failed_branch_exits_1_and_the_other_tasks_still_finish() {
     };
     assert_eq!(computed("task", "1"), 60);
     assert_eq!(computed("branch", "2"), 30);
+    // A branch that ran out of points ends at its last point's parameter.
+    let special = Csv::read(&out.join("special_points.csv"));
+    let parameter = cycles.column("parameter");
+    for branch in ["1", "2"] {
+        let ends: Vec<f64> = special
+            .rows_where("kind", "branch_end")
+            .iter()
+            .filter(|r| r[special.column("task")] == "1" && r[special.column("branch")] == branch)
+            .map(|r| special.number(r, "parameter"))
+            .collect();
+        let rows = cycles.rows_where("branch", branch);
+        let last: f64 = rows.last().unwrap()[parameter].parse().unwrap();
+        assert_eq!(ends, [last], "branch {branch}");
+    }
     assert_eq!(
         Csv::read(&out.join("regions.csv"))
             .rows_where("task", "0")
