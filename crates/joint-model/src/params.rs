@@ -160,6 +160,12 @@ pub struct NormalizedParams {
 impl PhysicalParams {
     /// The reference set of MODEL.md section 7 at tool point xc = -1.5 (normalized),
     /// yc = 2, with no eccentricity.
+    ///
+    /// `j = m L^2 / 12` and `c = 20 sigma Q / (b L^3 ro^2)` are not doubles; of the
+    /// doubles next to them, the ones whose conversion gives the dimensionless
+    /// reference exactly (mu = 1/3, sigma = [`REFERENCE_SIGMA`]) are taken, so that
+    /// a job in SI units and one in dimensionless keys run the same parameters
+    /// bit for bit.
     pub fn reference() -> Self {
         let (m, l, b) = (50.0, 0.5, 0.05);
         let omega0: f64 = 930.0;
@@ -167,7 +173,7 @@ impl PhysicalParams {
         let r = 16e-6;
         let ro = r / (l / 2.0);
         let sigma = REFERENCE_SIGMA;
-        Self {
+        let mut p = Self {
             m,
             j: m * l * l / 12.0,
             l,
@@ -184,7 +190,21 @@ impl PhysicalParams {
             yc: 2.0 * l / 2.0,
             ys: 0.0,
             cs: 0.0,
-        }
+        };
+        p.j = nearest_exact(p.j, |j| Self { j, ..p }.dimensionless_mu() == 1.0 / 3.0);
+        p.c = nearest_exact(p.c, |c| Self { c, ..p }.dimensionless_sigma() == sigma);
+        p
+    }
+
+    /// mu = m2 / m1 as the conversion gives it (NaN for an invalid set).
+    fn dimensionless_mu(&self) -> f64 {
+        self.normalized().map_or(f64::NAN, |n| n.dimensionless().m2)
+    }
+
+    /// sigma = s ro^2 as the conversion gives it (NaN for an invalid set).
+    fn dimensionless_sigma(&self) -> f64 {
+        self.normalized()
+            .map_or(f64::NAN, |n| n.dimensionless().sigma())
     }
 
     /// Checks every value, naming the first that is not admissible.
@@ -242,6 +262,17 @@ impl PhysicalParams {
 
 /// sigma = s ro^2 of the reference set (MODEL.md section 7).
 pub const REFERENCE_SIGMA: f64 = 3.4;
+
+/// The double within 8 ulps of the positive `value`, nearest first, for which
+/// `exact` holds; `value` itself if none does.
+fn nearest_exact(value: f64, exact: impl Fn(f64) -> bool) -> f64 {
+    let bits = value.to_bits();
+    (0..=8u64)
+        .flat_map(|d| [bits + d, bits - d])
+        .map(f64::from_bits)
+        .find(|&v| exact(v))
+        .unwrap_or(value)
+}
 
 impl NormalizedParams {
     /// The reference set of MODEL.md section 7 in dimensionless form, xc = -1.5.
@@ -333,9 +364,17 @@ mod tests {
     #[test]
     fn reference_set_matches_model_section_7() {
         let p = NormalizedParams::reference();
-        assert!((p.sigma() - 3.4).abs() < 1e-12);
-        assert!((p.ro - 6.4e-5).abs() < 1e-18);
-        assert!((p.m2 - 1.0 / 3.0).abs() < 1e-14);
+        // Exactly the dimensionless reference, not to a rounding.
+        assert_eq!(p.sigma(), REFERENCE_SIGMA);
+        assert_eq!(p.ro, 6.4e-5);
+        assert_eq!(p.m2, 1.0 / 3.0);
+        assert_eq!((p.fx, p.fy, p.zeta, p.yc), (0.32, 0.4, 0.05, 2.0));
+        // ... and the SI values the nearest doubles to their formulas, within ulps.
+        let si = PhysicalParams::reference();
+        assert!((si.j / (50.0 * 0.25 / 12.0) - 1.0).abs() < 1e-15);
+        assert!(
+            (si.c / (20.0 * 3.4 * si.q / (0.05 * 0.125 * 6.4e-5 * 6.4e-5)) - 1.0).abs() < 1e-15
+        );
         assert!((p.s() - 8.300_781_25e8).abs() < 1e-3);
         assert!((p.xc + 1.5).abs() < 1e-14 && (p.yc - 2.0).abs() < 1e-14);
         let phys = PhysicalParams::reference();
