@@ -75,6 +75,7 @@ fn steady(gamma: f64, transient: usize) -> (MotionKind, continuation::forced::Tr
         &stroboscopic(&trajectory),
         trajectory.size(),
         None,
+        trajectory.start,
         &settings,
     );
     (c.kind, trajectory)

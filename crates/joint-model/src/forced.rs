@@ -170,6 +170,7 @@ pub fn analysis_settings(
             significance: 4.0,
             zero_exponent: 1e-5,
         },
+        extend: None,
     }
 }
 

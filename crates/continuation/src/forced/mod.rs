@@ -15,10 +15,11 @@
 //! - [`lyapunov_exponents`]: the largest (or several) Lyapunov exponents by
 //!   Benettin's renormalization of tangent vectors, with the running estimate and
 //!   a block error;
-//! - [`classify`]: period-k by recurrence of the stroboscopic points,
-//!   quasiperiodic by a closed invariant curve with a rotation number, chaotic by a
-//!   positive largest exponent;
-//! - [`analyse`]: all of it for one steady motion.
+//! - [`classify`]: period-k by recurrence of the stroboscopic points once they
+//!   have settled ([`Settling`]), quasiperiodic by a closed invariant curve with a
+//!   rotation number, chaotic by a positive largest exponent;
+//! - [`analyse`]: all of it for one steady motion, with a fixed transient or one
+//!   extended in blocks until the verdict holds ([`Extension`]).
 //!
 //! Forced periodic responses are continued in a parameter by the harmonic balance
 //! of [`crate::periodic`]; [`Trajectory::fourier_coefficients`] turns a simulated
@@ -34,12 +35,12 @@ mod spectrum;
 mod test_systems;
 mod trajectory;
 
-pub use analysis::{analyse, Analysis, AnalysisSettings};
+pub use analysis::{analyse, Analysis, AnalysisSettings, Extension};
 pub use error::ForcedError;
 pub use lyapunov::{lyapunov_exponents, Lyapunov, LyapunovSettings};
 pub use motion_kind::{
-    classify, recurrence_period, rotation_number, Classification, ClassifySettings, MotionKind,
-    Recurrence, Rotation,
+    classify, recurrence_period, rotation_number, settling, Classification, ClassifySettings,
+    MotionKind, Recurrence, Rotation, Settling,
 };
 pub use poincare::{plane_crossings, stroboscopic, Plane, Section};
 pub use spectrum::{power_spectrum, Peak, Spectrum};

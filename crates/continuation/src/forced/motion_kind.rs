@@ -2,7 +2,10 @@
 //! its stroboscopic (period) map and its largest Lyapunov exponent:
 //!
 //! - **period k**: the stroboscopic points recur after `k` forcing periods, to a
-//!   relative tolerance, over at least one full cycle;
+//!   relative tolerance, over at least one full cycle, and the transient is over
+//!   (see [`Settling`]);
+//! - **transient**: they recur, but the evidence that the transient is over is
+//!   missing: the verdict is "unresolved (transient)", with the numbers;
 //! - **quasiperiodic**: no recurrence up to the largest period tried, the points
 //!   lie on `c` closed curves that the `c`-th iterate of the map maps onto
 //!   themselves preserving their cyclic order (a circle homeomorphism, with a
@@ -34,6 +37,12 @@ pub enum MotionKind {
     },
     /// A positive largest Lyapunov exponent.
     Chaotic,
+    /// Unresolved (transient): a recurrence of `period` forcing periods in points
+    /// that have not settled ([`Classification::settling`] says why).
+    Transient {
+        /// The period of the recurrence.
+        period: usize,
+    },
     /// Not decided.
     Unresolved,
 }
@@ -88,6 +97,39 @@ pub struct Rotation {
     pub order_defects: f64,
 }
 
+/// The evidence that a recurrence belongs to a settled orbit, not to points still
+/// approaching one. A slowly attracting period-1 orbit whose Floquet multipliers
+/// turn by nearly `1/k` of a turn per period is approached on a spiral whose
+/// points recur after `k` periods to within any tolerance of the size of the whole
+/// motion, while they still move by far more than that: the recurrence alone
+/// would call it period `k`. All three numbers must be at most the recurrence
+/// tolerance:
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Settling {
+    /// The largest change of a point of the cycle over the record (point `j`
+    /// against the last point `j + m k` of the same phase), relative to the size
+    /// of the motion: no drift.
+    pub drift: f64,
+    /// For `k > 1`, the recurrence distance relative to the spread of the points
+    /// themselves (the largest range of a component over the section), their own
+    /// scale; 0 for `k = 1`, whose points have no spread of their own.
+    pub own_scale: f64,
+    /// `exp(lambda1 t)`, `t` the time integrated before the record: the factor by
+    /// which the transient has shrunk a start at the distance of the motion's size,
+    /// by the largest exponent. 1 when the exponent is not negative; absent
+    /// without an exponent.
+    pub contraction: Option<f64>,
+}
+
+impl Settling {
+    /// Whether every number is within `tolerance`.
+    pub fn settled(&self, tolerance: f64) -> bool {
+        self.drift <= tolerance
+            && self.own_scale <= tolerance
+            && self.contraction.is_none_or(|c| c <= tolerance)
+    }
+}
+
 /// What [`classify`] decided, with the evidence.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Classification {
@@ -95,6 +137,8 @@ pub struct Classification {
     pub kind: MotionKind,
     /// The recurrence, if any up to the largest period.
     pub recurrence: Option<Recurrence>,
+    /// With a recurrence, the evidence that the points have settled.
+    pub settling: Option<Settling>,
     /// The invariant curves, if the orbit lies on some (searched only without a
     /// recurrence).
     pub rotation: Option<Rotation>,
@@ -132,6 +176,52 @@ pub fn recurrence_period(
             distance: if size > 0.0 { worst / size } else { 0.0 },
         })
     })
+}
+
+/// The evidence that the recurrence `r` of `section` (a motion of size `size`,
+/// recorded after integrating for `settled_for` time units) is that of a settled
+/// orbit, with the largest exponent if computed.
+pub fn settling(
+    section: &Section,
+    size: f64,
+    r: &Recurrence,
+    lyapunov: Option<&Lyapunov>,
+    settled_for: f64,
+) -> Settling {
+    let (n, k) = (section.len(), r.period);
+    let distance = |a: &[f64], b: &[f64]| {
+        a.iter()
+            .zip(b)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max)
+    };
+    let relative = |d: f64, scale: f64| if scale > 0.0 { d / scale } else { 0.0 };
+    let drift = (0..k.min(n))
+        .map(|j| {
+            let last = j + (n - 1 - j) / k * k;
+            distance(section.point(j), section.point(last))
+        })
+        .fold(0.0, f64::max);
+    let own_scale = if k > 1 {
+        let spread = (0..section.dim)
+            .map(|c| {
+                let values = section.points().map(|p| p[c]);
+                let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+                    (lo.min(v), hi.max(v))
+                });
+                hi - lo
+            })
+            .fold(0.0, f64::max);
+        relative(r.distance * size, spread)
+    } else {
+        0.0
+    };
+    let contraction = lyapunov.map(|l| (l.largest().min(0.0) * settled_for).exp());
+    Settling {
+        drift: relative(drift, size),
+        own_scale,
+        contraction,
+    }
 }
 
 /// The invariant closed curves of the orbit, tried for `1..=max_curves` curves:
@@ -231,13 +321,17 @@ fn mean_step(angles: &[f64]) -> f64 {
 /// Classifies the steady motion whose stroboscopic orbit is `section` and whose
 /// size is `size` (the range of the motion, e.g. [`super::Trajectory::size`] of a
 /// record sampled within the periods: the stroboscopic points of a synchronous
-/// response have no range of their own), with the
-/// largest Lyapunov exponent along it if computed. Without an exponent, motion
-/// without recurrence is quasiperiodic if it lies on curves, else unresolved.
+/// response have no range of their own), recorded after `settled_for` time units
+/// of integration, with the largest Lyapunov exponent along it if computed.
+/// A recurrence is a period only with the evidence of [`Settling`], else the
+/// motion is [`MotionKind::Transient`]. Without an exponent, motion without
+/// recurrence is quasiperiodic if it lies on curves, else unresolved, and the
+/// contraction is not asked for.
 pub fn classify(
     section: &Section,
     size: f64,
     lyapunov: Option<&Lyapunov>,
+    settled_for: f64,
     settings: &ClassifySettings,
 ) -> Classification {
     let largest_exponent = lyapunov.map(|l| (l.largest(), l.largest_error()));
@@ -248,9 +342,16 @@ pub fn classify(
         settings.recurrence_tolerance,
     );
     if let Some(r) = recurrence {
+        let evidence = settling(section, size, &r, lyapunov, settled_for);
+        let period = r.period;
         return Classification {
-            kind: MotionKind::Periodic { period: r.period },
+            kind: if evidence.settled(settings.recurrence_tolerance) {
+                MotionKind::Periodic { period }
+            } else {
+                MotionKind::Transient { period }
+            },
             recurrence,
+            settling: Some(evidence),
             rotation: None,
             largest_exponent,
         };
@@ -283,6 +384,7 @@ pub fn classify(
     Classification {
         kind,
         recurrence,
+        settling: None,
         rotation,
         largest_exponent,
     }
@@ -338,6 +440,7 @@ mod tests {
                 blocks: 10,
             },
             classify: settings(),
+            extend: None,
         };
         analyse(field, x0, period, &settings)
             .unwrap()
@@ -420,7 +523,7 @@ mod tests {
             ]
         };
         let s = section((0..2000).map(at));
-        let c = classify(&s, 2.0, None, &settings());
+        let c = classify(&s, 2.0, None, 0.0, &settings());
         let expected = (w / omega).fract();
         match c.kind {
             MotionKind::Quasiperiodic {
@@ -438,7 +541,7 @@ mod tests {
             let [x, y] = at(k / 3);
             [x + 5.0 * (k % 3) as f64, y]
         }));
-        let c = classify(&three, 12.0, None, &settings());
+        let c = classify(&three, 12.0, None, 0.0, &settings());
         assert!(
             matches!(c.kind, MotionKind::Quasiperiodic { curves: 3, .. }),
             "{c:?}"
@@ -467,7 +570,7 @@ mod tests {
             (state >> 11) as f64 / (1u64 << 53) as f64
         };
         let scatter = section((0..1000).map(|_| [uniform() - 0.5, uniform() - 0.5]));
-        let c = classify(&scatter, 1.0, None, &settings());
+        let c = classify(&scatter, 1.0, None, 0.0, &settings());
         assert_eq!(c.kind, MotionKind::Unresolved, "{c:?}");
     }
 }
