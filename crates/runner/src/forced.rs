@@ -8,7 +8,6 @@ use continuation::forced::MotionKind;
 use joint_model::FixedPoint;
 use serde::Serialize;
 
-use crate::job::forced::Start;
 use crate::job::resolved::JobKind;
 use crate::job::Job;
 use crate::outcome::Outcome;
@@ -16,26 +15,17 @@ use crate::study::forced_start::InitialState;
 use crate::study::{forced, forced_branch, forced_map, Failure};
 use crate::tasks::Task;
 
-/// Checks that every task of a forced job can start: admissible parameters, a
-/// unique fixed point, and its xc inside the range of every cycle start.
+/// Checks that every task of a forced job can start: admissible parameters and a
+/// unique fixed point. (That a cycle start's range holds every task's xc is a
+/// check of the job file, `job::resolve`.)
 pub fn preflight(job: &Job, tasks: &[Task]) -> Result<(), String> {
-    let Some(f) = &job.forced else {
+    if job.forced.is_none() {
         return Ok(());
-    };
+    }
     for t in tasks {
         let at = |why: String| format!("task {} ({}): {why}", t.id, t.label());
         t.params.validate().map_err(|e| at(e.to_string()))?;
         FixedPoint::solve(&t.params).map_err(|e| at(format!("no unique fixed point: {e}")))?;
-        for (i, s) in f.start.iter().enumerate() {
-            if let Start::Cycle { range, .. } = s {
-                if t.params.xc < range[0] || t.params.xc > range[1] {
-                    return Err(at(format!(
-                        "start {i}: xc = {} lies outside the cycle continuation's range [{}, {}]",
-                        t.params.xc, range[0], range[1]
-                    )));
-                }
-            }
-        }
     }
     Ok(())
 }
@@ -60,27 +50,45 @@ pub fn forced_outcome(job: &Job, task: &Task, stage: &(dyn Fn(&str) + Sync)) -> 
 /// The name of a kind of motion, with its period or number of curves.
 fn kind_label(kind: MotionKind) -> String {
     match kind {
-        MotionKind::Periodic { period } => format!("period {period}"),
         MotionKind::Quasiperiodic {
             curves,
             rotation_number,
         } => format!("quasiperiodic ({curves} curve(s), rotation {rotation_number:.4})"),
-        MotionKind::Chaotic => "chaotic".into(),
-        MotionKind::Unresolved => "unresolved".into(),
+        k => verdict(Some(k)),
     }
+}
+
+/// The verdict of a run as counted and compared: the kind with its period or
+/// number of curves (not the rotation number), `failed` for a failed run.
+pub fn verdict(kind: Option<MotionKind>) -> String {
+    match kind {
+        Some(MotionKind::Periodic { period }) => format!("period {period}"),
+        Some(MotionKind::Quasiperiodic { curves: 1, .. }) => "quasiperiodic".into(),
+        Some(MotionKind::Quasiperiodic { curves, .. }) => {
+            format!("quasiperiodic ({curves} curves)")
+        }
+        Some(MotionKind::Chaotic) => "chaotic".into(),
+        Some(MotionKind::Transient { period }) => format!("unresolved (transient, {period})"),
+        Some(MotionKind::Unresolved) => "unresolved".into(),
+        None => "failed".into(),
+    }
+}
+
+/// The distinct verdicts of a grid point from its start and its nearby starts,
+/// in order of name.
+pub fn verdict_set(reading: &forced_map::Reading) -> Vec<String> {
+    let kinds = std::iter::once(Some(reading.classification.kind)).chain(reading.nearby.clone());
+    let mut names: Vec<String> = kinds.map(verdict).collect();
+    names.sort();
+    names.dedup();
+    names
 }
 
 /// How many grid points of each kind, `period` kinds counted by their period.
 fn census<'a>(kinds: impl Iterator<Item = Option<MotionKind>> + 'a) -> BTreeMap<String, usize> {
     let mut counts = BTreeMap::new();
     for kind in kinds {
-        let name = match kind {
-            Some(MotionKind::Periodic { period }) => format!("period {period}"),
-            Some(MotionKind::Quasiperiodic { .. }) => "quasiperiodic".into(),
-            Some(k) => kind_label(k),
-            None => "failed".into(),
-        };
-        *counts.entry(name).or_insert(0) += 1;
+        *counts.entry(verdict(kind)).or_insert(0) += 1;
     }
     counts
 }
@@ -106,7 +114,14 @@ pub fn forced_summary(outcome: &Outcome) -> String {
         Outcome::ForcedMap(map) => {
             let counts = census(map_kinds(map));
             let parts: Vec<String> = counts.iter().map(|(k, n)| format!("{n} {k}")).collect();
-            format!("{} grid runs: {}", map.points.len(), parts.join(", "))
+            let t = transients(map);
+            format!(
+                "{} grid runs: {} ({} capped, {} start-dependent)",
+                map.points.len(),
+                parts.join(", "),
+                t.capped.len(),
+                t.start_dependent.len()
+            )
         }
         Outcome::ForcedBranch(study) => {
             let special: usize = study.branches.iter().map(|b| b.branch.special.len()).sum();
@@ -142,6 +157,12 @@ pub struct RunRecord<'a> {
     pub exponent_errors: Vec<f64>,
     /// Integrator steps (accepted, rejected) of the run and of the exponents.
     pub steps: [usize; 2],
+    /// Forcing periods integrated before the record.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub transient_periods: Option<usize>,
+    /// Whether an automatic transient reached its cap before the verdict held.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub capped: Option<bool>,
 }
 
 impl<'a> RunRecord<'a> {
@@ -154,6 +175,8 @@ impl<'a> RunRecord<'a> {
             exponents: Vec::new(),
             exponent_errors: Vec::new(),
             steps: [0, 0],
+            transient_periods: None,
+            capped: None,
         }
     }
 }
@@ -166,6 +189,38 @@ pub struct ForcedRecord<'a> {
     /// A map: the number of grid runs of each kind.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub kinds: Option<BTreeMap<String, usize>>,
+    /// A map: how long each grid run ran.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub transients: Option<Transients>,
+}
+
+/// How long the grid runs of a map ran before their records, in the order of
+/// `classification.csv` (0 for a failed run).
+#[derive(Debug, Serialize)]
+pub struct Transients {
+    /// Forcing periods before the record, per grid run.
+    pub periods: Vec<usize>,
+    /// The indices of the grid runs whose automatic transient reached its cap.
+    pub capped: Vec<usize>,
+    /// The indices of the grid runs whose nearby starts gave another verdict.
+    pub start_dependent: Vec<usize>,
+}
+
+fn transients(map: &forced_map::ForcedMapStudy) -> Transients {
+    let readings: Vec<_> = map.points.iter().map(|p| p.reading.as_ref().ok()).collect();
+    let indices = |keep: &dyn Fn(&forced_map::Reading) -> bool| {
+        (0..readings.len())
+            .filter(|&i| readings[i].is_some_and(keep))
+            .collect()
+    };
+    Transients {
+        periods: readings
+            .iter()
+            .map(|r| r.map_or(0, |r| r.transient_periods))
+            .collect(),
+        capped: indices(&|r| r.capped),
+        start_dependent: indices(&|r| verdict_set(r).len() > 1),
+    }
 }
 
 /// The record of a forced task; `None` for the other kinds.
@@ -186,12 +241,15 @@ pub fn record(outcome: &Outcome) -> Option<ForcedRecord<'_>> {
                             exponents: l.exponents.clone(),
                             exponent_errors: l.errors.clone(),
                             steps: [a.steps + l.stats.steps, a.rejected + l.stats.rejected],
+                            transient_periods: Some(run.analysis.transient_periods),
+                            capped: Some(run.analysis.capped),
                         }
                     }
                     Err(_) => RunRecord::initial(start, None),
                 })
                 .collect(),
             kinds: None,
+            transients: None,
         }),
         Outcome::ForcedMap(map) => Some(ForcedRecord {
             runs: map
@@ -201,6 +259,7 @@ pub fn record(outcome: &Outcome) -> Option<ForcedRecord<'_>> {
                 .map(|(start, s)| RunRecord::initial(start, s.as_ref().ok()))
                 .collect(),
             kinds: Some(census(map_kinds(map))),
+            transients: Some(transients(map)),
         }),
         Outcome::ForcedBranch(study) => Some(ForcedRecord {
             runs: study
@@ -210,6 +269,7 @@ pub fn record(outcome: &Outcome) -> Option<ForcedRecord<'_>> {
                 .map(|(start, s)| RunRecord::initial(start, s.as_ref()))
                 .collect(),
             kinds: None,
+            transients: None,
         }),
         _ => None,
     }

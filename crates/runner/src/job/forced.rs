@@ -3,13 +3,65 @@
 //! `runner check` prints it back. The defaults are the joint's standard reading of
 //! a forced motion, `joint_model::forced::analysis_settings` (MODEL.md section 6).
 
+use std::fmt;
+
 use continuation::forced::AnalysisSettings;
 use joint_model::family::Parameter;
 use joint_model::forced::analysis_settings;
 use joint_model::NormalizedParams;
-use serde::{Deserialize, Serialize};
+use serde::de::{self, Visitor};
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 use super::resolved::{FloquetChoice, Steps};
+
+/// The transient before the record: a fixed number of forcing periods, or
+/// extended in blocks until the verdict holds (`continuation::forced::Extension`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TransientChoice {
+    /// Exactly this many forcing periods.
+    Fixed(usize),
+    /// [`AUTO_FIRST_TRANSIENT`] periods, then blocks up to `max_transient_periods`.
+    Auto,
+}
+
+impl Serialize for TransientChoice {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        match self {
+            TransientChoice::Fixed(n) => s.serialize_u64(*n as u64),
+            TransientChoice::Auto => s.serialize_str("auto"),
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for TransientChoice {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct Choice;
+        impl Visitor<'_> for Choice {
+            type Value = TransientChoice;
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str("a number of forcing periods (an integer >= 0) or \"auto\"")
+            }
+            fn visit_i64<E: de::Error>(self, v: i64) -> Result<Self::Value, E> {
+                usize::try_from(v)
+                    .map(TransientChoice::Fixed)
+                    .map_err(|_| E::invalid_value(de::Unexpected::Signed(v), &self))
+            }
+            fn visit_u64<E: de::Error>(self, v: u64) -> Result<Self::Value, E> {
+                usize::try_from(v)
+                    .map(TransientChoice::Fixed)
+                    .map_err(|_| E::invalid_value(de::Unexpected::Unsigned(v), &self))
+            }
+            fn visit_str<E: de::Error>(self, v: &str) -> Result<Self::Value, E> {
+                if v == "auto" {
+                    Ok(TransientChoice::Auto)
+                } else {
+                    Err(E::invalid_value(de::Unexpected::Str(v), &self))
+                }
+            }
+        }
+        d.deserialize_any(Choice)
+    }
+}
 
 /// Where a run starts.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -180,7 +232,13 @@ impl Branch {
 /// `[forced]`, resolved.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Forced {
-    pub transient_periods: usize,
+    pub transient_periods: TransientChoice,
+    /// The cap of an automatic transient (`None` with a fixed one).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub max_transient_periods: Option<usize>,
+    /// Runs per start and grid point beside the start itself, from nearby starts
+    /// ([`nearby_offset`]).
+    pub nearby_starts: usize,
     pub periods: usize,
     pub samples_per_period: usize,
     pub rtol: f64,
@@ -198,11 +256,16 @@ pub struct Forced {
     pub branch: Option<Branch>,
 }
 
-/// Defaults of the run: 1000 forcing periods of transient, 1000 recorded, at
-/// rtol 1e-9 (the reading the joint's forced cases were found with).
+/// Defaults of the run: an automatic transient from 1000 forcing periods, 1000
+/// recorded, at rtol 1e-9 (the reading the joint's forced cases were found with).
 pub const DEFAULT_RTOL: f64 = 1e-9;
-/// Transient periods by default.
-pub const DEFAULT_TRANSIENT: usize = 1000;
+/// The first block's transient of an automatic transient, in forcing periods.
+pub const AUTO_FIRST_TRANSIENT: usize = 1000;
+/// The cap of an automatic transient by default, in forcing periods.
+pub const DEFAULT_MAX_TRANSIENT: usize = 10_000;
+/// The displacement of the `j`-th nearby start from its start: `j` times this,
+/// in units of ro, in every coordinate.
+pub const NEARBY_OFFSET: f64 = 1e-6;
 /// Recorded periods by default.
 pub const DEFAULT_PERIODS: usize = 1000;
 /// Integrator steps allowed per integration call (the transient is one call).
@@ -223,7 +286,7 @@ fn standard() -> AnalysisSettings {
     analysis_settings(
         &NormalizedParams::reference(),
         DEFAULT_RTOL,
-        DEFAULT_TRANSIENT,
+        AUTO_FIRST_TRANSIENT,
         DEFAULT_PERIODS,
     )
 }
@@ -233,15 +296,23 @@ pub fn default_samples_per_period() -> usize {
     standard().run.samples_per_period
 }
 
+/// The `j`-th nearby start (`j >= 1`) of the initial state `x` of a system whose
+/// depth of cut is `ro`: every coordinate moved by `j * NEARBY_OFFSET * ro`.
+pub fn nearby_offset(x: &[f64], ro: f64, j: usize) -> Vec<f64> {
+    let d = j as f64 * NEARBY_OFFSET * ro;
+    x.iter().map(|v| v + d).collect()
+}
+
 impl Lyapunov {
-    /// The standard exponent settings, averaged over `periods` renormalizations.
+    /// The standard exponent settings, averaged over `periods` renormalizations
+    /// in at most the standard number of blocks.
     pub fn default_for(periods: usize) -> Self {
         let s = standard().lyapunov;
         Self {
             exponents: s.exponents,
             settle: s.settle,
             renormalizations: periods,
-            blocks: s.blocks,
+            blocks: s.blocks.min(periods),
         }
     }
 }

@@ -7,7 +7,7 @@ use joint_model::family::Parameter;
 use serde::Deserialize;
 use toml::Spanned;
 
-use super::forced::{CycleChoice, Direction, StartFrom, StateComponent};
+use super::forced::{CycleChoice, Direction, StartFrom, StateComponent, TransientChoice};
 use super::resolved::FloquetChoice;
 use super::schema::{Field, StepsFile};
 
@@ -15,7 +15,9 @@ use super::schema::{Field, StepsFile};
 #[derive(Debug, Clone, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ForcedFile {
-    pub transient_periods: Field<usize>,
+    pub transient_periods: Field<TransientChoice>,
+    pub max_transient_periods: Field<usize>,
+    pub nearby_starts: Field<usize>,
     pub periods: Field<usize>,
     pub samples_per_period: Field<usize>,
     pub rtol: Field<f64>,

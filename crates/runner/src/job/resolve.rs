@@ -249,6 +249,7 @@ impl Checker<'_> {
         )?;
         if let Some(f) = &forced {
             self.frequency_given(file, &model, &sweep, f)?;
+            self.cycle_starts_cover(file, &model, &sweep, f)?;
         }
         let output = self.output(file, kind)?;
         Ok(Job {

@@ -7,7 +7,8 @@
 
 use continuation::forced::{
     analyse, plane_crossings, power_spectrum, Analysis, AnalysisSettings, ClassifySettings,
-    ForcedError, LyapunovSettings, Peak, Plane, RunSettings, Section, Spectrum, Trajectory,
+    Extension, ForcedError, LyapunovSettings, Peak, Plane, RunSettings, Section, Spectrum,
+    Trajectory,
 };
 use continuation::integrate::Stats;
 use continuation::polynomial::{FirstOrder, PolynomialSystem};
@@ -17,7 +18,7 @@ use rayon::prelude::*;
 
 use super::forced_start::{initial_state, InitialState};
 use super::Failure;
-use crate::job::forced::{Direction, Forced};
+use crate::job::forced::{Direction, Forced, TransientChoice, AUTO_FIRST_TRANSIENT};
 
 /// The reading of one run.
 #[derive(Debug, Clone, PartialEq)]
@@ -45,15 +46,28 @@ pub struct ForcedStudy {
 
 /// The continuation crate's settings for `forced` at `params`: the absolute
 /// tolerance scaled by ro (`joint_model::forced::integrator`), one
-/// renormalization per forcing period, invariant curves ordered in (u1, u1').
+/// renormalization per forcing period, invariant curves ordered in (u1, u1'),
+/// and an automatic transient's first block and cap.
 fn analysis_settings(params: &NormalizedParams, forced: &Forced) -> AnalysisSettings {
     let integrator = integrator(params, forced.rtol, forced.max_steps);
     let c = forced.classify;
     let l = forced.lyapunov;
+    let (transient_periods, extend) = match forced.transient_periods {
+        TransientChoice::Fixed(n) => (n, None),
+        TransientChoice::Auto => (
+            AUTO_FIRST_TRANSIENT,
+            forced
+                .max_transient_periods
+                .map(|max_transient_periods| Extension {
+                    max_transient_periods,
+                }),
+        ),
+    };
     AnalysisSettings {
+        extend,
         run: RunSettings {
             integrator,
-            transient_periods: forced.transient_periods,
+            transient_periods,
             periods: forced.periods,
             samples_per_period: forced.samples_per_period,
         },

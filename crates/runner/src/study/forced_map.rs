@@ -2,9 +2,12 @@
 //! each grid point run from each start independently (no state carried from a
 //! neighbour, so a point's result does not depend on the order or the thread
 //! count), read as its kind, period or rotation number and largest Lyapunov
-//! exponent; with the last stroboscopic points, a bifurcation diagram.
+//! exponent; with the last stroboscopic points, a bifurcation diagram. With
+//! `nearby_starts`, each point is also run from a few starts next to its own, and
+//! the set of their verdicts says whether the verdict depends on the start
+//! (transient chaos that settles at a time set by the last digits).
 
-use continuation::forced::{Classification, Section};
+use continuation::forced::{Classification, MotionKind, Section};
 use joint_model::family::Parameter;
 use joint_model::stability_map::linspace;
 use joint_model::NormalizedParams;
@@ -13,7 +16,7 @@ use rayon::prelude::*;
 use super::forced::{analyse_from, field, system};
 use super::forced_start::{initial_state, InitialState};
 use super::Failure;
-use crate::job::forced::{Axis, Forced, Grid};
+use crate::job::forced::{nearby_offset, Axis, Forced, Grid};
 
 /// What is kept of one grid point's run.
 #[derive(Debug, Clone, PartialEq)]
@@ -29,6 +32,12 @@ pub struct Reading {
     /// The index of the first of them among the record's stroboscopic points
     /// (0 at the end of the transient).
     pub section_first: usize,
+    /// Forcing periods integrated before the record.
+    pub transient_periods: usize,
+    /// Whether an automatic transient reached its cap before the verdict held.
+    pub capped: bool,
+    /// The verdicts from the nearby starts, in order (`None`: the run failed).
+    pub nearby: Vec<Option<MotionKind>>,
 }
 
 /// One grid point from one start.
@@ -77,6 +86,13 @@ fn read(
     let system = system(params)?;
     let field = field(&system)?;
     let a = analyse_from(&field, params, x0, forced)?;
+    let nearby = (1..=forced.nearby_starts)
+        .map(|j| {
+            analyse_from(&field, params, &nearby_offset(x0, params.ro, j), forced)
+                .ok()
+                .map(|n| n.classification.kind)
+        })
+        .collect();
     let s = &a.section;
     let first = s.len().saturating_sub(section_points);
     Ok(Reading {
@@ -89,6 +105,9 @@ fn read(
             states: s.states[first * s.dim..].to_vec(),
         },
         section_first: first,
+        transient_periods: a.transient_periods,
+        capped: a.capped,
+        nearby,
     })
 }
 

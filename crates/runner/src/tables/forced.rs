@@ -6,10 +6,10 @@ use continuation::forced::{Classification, MotionKind, Section};
 use joint_model::family::Parameter;
 
 use super::{header, int, key, text, Cell, Table};
+use crate::forced::verdict_set;
 use crate::job::resolved::{Job, TableName};
 use crate::outcome::{Outcome, TaskOutcome};
 use crate::study::forced::ForcedRun;
-use crate::study::forced_map::Reading;
 
 /// The state columns, relative coordinates of (32) and their velocities.
 const STATE: [&str; 4] = ["u1", "u2", "v1", "v2"];
@@ -262,7 +262,7 @@ fn peaks(lead: &[Cell], run: &ForcedRun) -> Vec<Vec<Cell>> {
 }
 
 /// The columns of `classification.csv` after `start`.
-const CLASSIFICATION: [&str; 12] = [
+const CLASSIFICATION: [&str; 19] = [
     "kind",
     "period",
     "curves",
@@ -270,10 +270,17 @@ const CLASSIFICATION: [&str; 12] = [
     "lyapunov",
     "lyapunov_error",
     "recurrence_distance",
+    "drift",
+    "own_scale",
+    "contraction",
     "rotation_change",
     "order_defects",
     "size",
     "steps",
+    "transient_periods",
+    "capped",
+    "verdicts",
+    "start_dependent",
     "message",
 ];
 
@@ -282,8 +289,17 @@ fn kind_name(kind: MotionKind) -> &'static str {
         MotionKind::Periodic { .. } => "periodic",
         MotionKind::Quasiperiodic { .. } => "quasiperiodic",
         MotionKind::Chaotic => "chaotic",
+        MotionKind::Transient { .. } => "transient",
         MotionKind::Unresolved => "unresolved",
     }
+}
+
+/// How long a run ran and what its nearby starts said.
+struct Duration {
+    transient_periods: usize,
+    capped: bool,
+    /// The distinct verdicts of the start and its nearby starts (empty without).
+    verdicts: Vec<String>,
 }
 
 fn optional(v: Option<f64>) -> Cell {
@@ -295,12 +311,24 @@ fn optional_int(v: Option<usize>) -> Cell {
 }
 
 /// The classification columns from `kind` on, of a reading or a failure.
-fn classified(c: &Classification, size: f64, steps: usize) -> Vec<Cell> {
+fn classified(c: &Classification, size: f64, steps: usize, d: &Duration) -> Vec<Cell> {
     let period = match c.kind {
         MotionKind::Periodic { period } => Some(period),
         _ => None,
     };
     let exponent = c.largest_exponent;
+    let settling = c.settling;
+    let message = match (c.kind, settling) {
+        (MotionKind::Transient { period }, Some(s)) => text(&format!(
+            "unresolved (transient): recurs after {period} period(s), but drift {:.2e}, \
+             own-scale distance {:.2e}, contraction {:.2e} (each must be within the \
+             recurrence tolerance)",
+            s.drift,
+            s.own_scale,
+            s.contraction.unwrap_or(f64::NAN)
+        )),
+        _ => Cell::Empty,
+    };
     vec![
         text(kind_name(c.kind)),
         optional_int(period),
@@ -309,11 +337,26 @@ fn classified(c: &Classification, size: f64, steps: usize) -> Vec<Cell> {
         optional(exponent.map(|e| e.0)),
         optional(exponent.map(|e| e.1)),
         optional(c.recurrence.map(|r| r.distance)),
+        optional(settling.map(|s| s.drift)),
+        optional(settling.map(|s| s.own_scale)),
+        optional(settling.and_then(|s| s.contraction)),
         optional(c.rotation.map(|r| r.change)),
         optional(c.rotation.map(|r| r.order_defects)),
         Cell::Float(size),
         int(steps),
-        Cell::Empty,
+        int(d.transient_periods),
+        int(usize::from(d.capped)),
+        if d.verdicts.is_empty() {
+            Cell::Empty
+        } else {
+            text(&d.verdicts.join("; "))
+        },
+        if d.verdicts.is_empty() {
+            Cell::Empty
+        } else {
+            int(usize::from(d.verdicts.len() > 1))
+        },
+        message,
     ]
 }
 
@@ -338,7 +381,12 @@ fn classification(forcing: Forcing, t: &TaskOutcome) -> Vec<Vec<Cell>> {
                         Ok(run) => {
                             let a = &run.analysis;
                             let steps = a.trajectory.stats.steps + a.lyapunov.stats.steps;
-                            classified(&a.classification, a.trajectory.size(), steps)
+                            let d = Duration {
+                                transient_periods: a.transient_periods,
+                                capped: a.capped,
+                                verdicts: Vec::new(),
+                            };
+                            classified(&a.classification, a.trajectory.size(), steps, &d)
                         }
                         Err(f) => failed(&format!("{}: {}", f.stage, f.message)),
                     });
@@ -352,12 +400,18 @@ fn classification(forcing: Forcing, t: &TaskOutcome) -> Vec<Vec<Cell>> {
             .map(|point| {
                 let mut row = forcing.key(t, point.eps, point.omega, point.start);
                 row.extend(match &point.reading {
-                    Ok(Reading {
-                        classification,
-                        size,
-                        steps,
-                        ..
-                    }) => classified(classification, *size, *steps),
+                    Ok(r) => {
+                        let d = Duration {
+                            transient_periods: r.transient_periods,
+                            capped: r.capped,
+                            verdicts: if r.nearby.is_empty() {
+                                Vec::new()
+                            } else {
+                                verdict_set(r)
+                            },
+                        };
+                        classified(&r.classification, r.size, r.steps, &d)
+                    }
                     Err(f) => failed(&format!("{}: {}", f.stage, f.message)),
                 });
                 row

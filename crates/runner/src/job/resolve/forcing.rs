@@ -14,9 +14,9 @@ use super::{
 use crate::job::error::JobError;
 use crate::job::forced::{
     default_samples_per_period, Axis, Branch, Classify, Forced, Grid, Lyapunov, Section, Spectrum,
-    Start, StartFrom, DEFAULT_BRANCH_HARMONICS, DEFAULT_CYCLE_HARMONICS, DEFAULT_MAX_STEPS,
-    DEFAULT_OFFSET, DEFAULT_PERIODS, DEFAULT_RTOL, DEFAULT_SECTION_POINTS,
-    DEFAULT_TIMESERIES_PERIODS, DEFAULT_TRANSIENT,
+    Start, StartFrom, TransientChoice, AUTO_FIRST_TRANSIENT, DEFAULT_BRANCH_HARMONICS,
+    DEFAULT_CYCLE_HARMONICS, DEFAULT_MAX_STEPS, DEFAULT_MAX_TRANSIENT, DEFAULT_OFFSET,
+    DEFAULT_PERIODS, DEFAULT_RTOL, DEFAULT_SECTION_POINTS, DEFAULT_TIMESERIES_PERIODS,
 };
 use crate::job::forced_schema::{
     AxisFile, BranchFile, ClassifyFile, ForcedFile, GridFile, LyapunovFile, SectionFile, StartFile,
@@ -31,6 +31,37 @@ const SAMPLE_LIMIT: usize = 10_000_000;
 /// The fewest samples per forcing period: the size of the motion and the plane
 /// crossings are read between the stroboscopic points.
 const MIN_SAMPLES_PER_PERIOD: usize = 4;
+/// Most forcing periods of any one count (transient, record, exponents' settle and
+/// renormalizations): each is integrated, about a hundred steps a period.
+const PERIOD_LIMIT: usize = 1_000_000;
+/// Most integrator steps allowed per integration call.
+const STEP_LIMIT: usize = 1_000_000_000;
+/// The longest period tried (the recurrence test costs points x periods).
+const MAX_PERIOD_LIMIT: usize = 1000;
+/// Most closed curves tried (each a sort of the points).
+const CURVE_LIMIT: usize = 64;
+/// Most spectral peaks listed per coordinate.
+const PEAK_LIMIT: usize = 1000;
+/// Most `[[forced.start]]` entries.
+const START_LIMIT: usize = 64;
+/// Most nearby starts per start.
+const NEARBY_LIMIT: usize = 16;
+
+/// `n <= limit`.
+fn at_most(limit: usize) -> impl Fn(usize) -> Result<(), String> {
+    move |n| {
+        if n <= limit {
+            Ok(())
+        } else {
+            Err(format!("must be at most {limit}, got {n}"))
+        }
+    }
+}
+
+/// `1 <= n <= limit`.
+fn count_up_to(limit: usize) -> impl Fn(usize) -> Result<(), String> {
+    move |n| at_least_one(n).and_then(|()| at_most(limit)(n))
+}
 
 /// The admissible values of a parameter in a job of this kind: the forcing
 /// parameters only in forced jobs, eps >= 0 and omega > 0 there.
@@ -141,7 +172,10 @@ impl Checker<'_> {
         let table = file.forced.as_ref().unwrap_or(&empty);
         let f = table.get_ref();
         let kind_span = file.kind.as_ref().map_or(0..0, Spanned::span);
-        let periods = self.value(&f.periods, "forced.periods", DEFAULT_PERIODS, at_least_two)?;
+        let periods = self.value(&f.periods, "forced.periods", DEFAULT_PERIODS, |n| {
+            at_least_two(n)?;
+            at_most(PERIOD_LIMIT)(n)
+        })?;
         let samples_per_period = self.value(
             &f.samples_per_period,
             "forced.samples_per_period",
@@ -152,14 +186,25 @@ impl Checker<'_> {
                         "must be at least {MIN_SAMPLES_PER_PERIOD}, got {n}"
                     ));
                 }
-                match n.checked_mul(periods) {
-                    Some(s) if s <= SAMPLE_LIMIT => Ok(()),
-                    _ => Err(format!(
-                        "periods * samples_per_period must be at most {SAMPLE_LIMIT}"
-                    )),
-                }
+                Ok(())
             },
         )?;
+        // The record's size, with the defaults filled in: named by the key given.
+        if periods.saturating_mul(samples_per_period) > SAMPLE_LIMIT {
+            let (place, key) = match (span(&f.samples_per_period), span(&f.periods)) {
+                (Some(s), _) => (s, "forced.samples_per_period"),
+                (None, Some(p)) => (p, "forced.periods"),
+                (None, None) => (table.span(), "forced.periods"),
+            };
+            return Err(self.error(
+                place,
+                key,
+                format!(
+                    "periods * samples_per_period = {periods} * {samples_per_period} must be \
+                     at most {SAMPLE_LIMIT}"
+                ),
+            ));
+        }
         let up_to_periods = |n: usize| {
             if n <= periods {
                 Ok(())
@@ -207,6 +252,13 @@ impl Checker<'_> {
             Some(list) if list.get_ref().is_empty() => {
                 return Err(self.error(list.span(), "forced.start", "needs at least one start"))
             }
+            Some(list) if list.get_ref().len() > START_LIMIT => {
+                return Err(self.error(
+                    list.span(),
+                    "forced.start",
+                    format!("has {} starts, at most {START_LIMIT}", list.get_ref().len()),
+                ))
+            }
             Some(list) => list
                 .get_ref()
                 .iter()
@@ -214,12 +266,53 @@ impl Checker<'_> {
                 .collect::<Result<_, _>>()?,
             None => vec![Start::standard()],
         };
+        let transient_periods = self.value(
+            &f.transient_periods,
+            "forced.transient_periods",
+            TransientChoice::Auto,
+            |t| match t {
+                TransientChoice::Fixed(n) => at_most(PERIOD_LIMIT)(n),
+                TransientChoice::Auto => Ok(()),
+            },
+        )?;
+        let max_transient_periods = match (transient_periods, given(&f.max_transient_periods)) {
+            (TransientChoice::Fixed(_), Some(m)) => {
+                return Err(self.error(
+                    m.span(),
+                    "forced.max_transient_periods",
+                    "belongs to transient_periods = \"auto\"",
+                ))
+            }
+            (TransientChoice::Fixed(_), None) => None,
+            (TransientChoice::Auto, _) => Some(self.value(
+                &f.max_transient_periods,
+                "forced.max_transient_periods",
+                DEFAULT_MAX_TRANSIENT,
+                |n| {
+                    if n < AUTO_FIRST_TRANSIENT {
+                        return Err(format!(
+                            "must be at least the first block's {AUTO_FIRST_TRANSIENT}, got {n}"
+                        ));
+                    }
+                    at_most(PERIOD_LIMIT)(n)
+                },
+            )?),
+        };
+        if let (Some(n), false) = (given(&f.nearby_starts), kind == JobKind::ForcedMap) {
+            return Err(self.error(
+                n.span(),
+                "forced.nearby_starts",
+                "belongs to kind = \"forced_map\"",
+            ));
+        }
         Ok(Some(Forced {
-            transient_periods: self.value(
-                &f.transient_periods,
-                "forced.transient_periods",
-                DEFAULT_TRANSIENT,
-                |_| Ok(()),
+            transient_periods,
+            max_transient_periods,
+            nearby_starts: self.value(
+                &f.nearby_starts,
+                "forced.nearby_starts",
+                0,
+                at_most(NEARBY_LIMIT),
             )?,
             periods,
             samples_per_period,
@@ -228,7 +321,7 @@ impl Checker<'_> {
                 &f.max_steps,
                 "forced.max_steps",
                 DEFAULT_MAX_STEPS,
-                at_least_one,
+                count_up_to(STEP_LIMIT),
             )?,
             timeseries_periods: self.value(
                 &f.timeseries_periods,
@@ -313,9 +406,35 @@ impl Checker<'_> {
         })
     }
 
+    /// `[forced.lyapunov]`: the blocks' default is the standard count but at most
+    /// the renormalizations, and the two are checked together once resolved.
     fn lyapunov(&self, f: &LyapunovFile, periods: usize) -> Result<Lyapunov, JobError> {
         let d = Lyapunov::default_for(periods);
-        let blocks = self.value(&f.blocks, "forced.lyapunov.blocks", d.blocks, at_least_two)?;
+        let renormalizations = self.value(
+            &f.renormalizations,
+            "forced.lyapunov.renormalizations",
+            d.renormalizations,
+            |n| {
+                at_least_two(n)?;
+                at_most(PERIOD_LIMIT)(n)
+            },
+        )?;
+        let blocks = self.value(
+            &f.blocks,
+            "forced.lyapunov.blocks",
+            Lyapunov::default_for(renormalizations).blocks,
+            |n| {
+                at_least_two(n)?;
+                if n <= renormalizations {
+                    Ok(())
+                } else {
+                    Err(format!(
+                        "must be at most forced.lyapunov.renormalizations = {renormalizations}, \
+                         got {n}"
+                    ))
+                }
+            },
+        )?;
         Ok(Lyapunov {
             exponents: self.value(
                 &f.exponents,
@@ -329,21 +448,13 @@ impl Checker<'_> {
                     }
                 },
             )?,
-            settle: self.value(&f.settle, "forced.lyapunov.settle", d.settle, |_| Ok(()))?,
-            renormalizations: self.value(
-                &f.renormalizations,
-                "forced.lyapunov.renormalizations",
-                d.renormalizations,
-                |n| {
-                    if n >= blocks {
-                        Ok(())
-                    } else {
-                        Err(format!(
-                            "must be at least forced.lyapunov.blocks = {blocks}, got {n}"
-                        ))
-                    }
-                },
+            settle: self.value(
+                &f.settle,
+                "forced.lyapunov.settle",
+                d.settle,
+                at_most(PERIOD_LIMIT),
             )?,
+            renormalizations,
             blocks,
         })
     }
@@ -352,14 +463,24 @@ impl Checker<'_> {
         let d = Classify::default();
         let k = |name: &str| format!("forced.classify.{name}");
         Ok(Classify {
-            max_period: self.value(&f.max_period, &k("max_period"), d.max_period, at_least_one)?,
+            max_period: self.value(
+                &f.max_period,
+                &k("max_period"),
+                d.max_period,
+                count_up_to(MAX_PERIOD_LIMIT),
+            )?,
             recurrence_tolerance: self.value(
                 &f.recurrence_tolerance,
                 &k("recurrence_tolerance"),
                 d.recurrence_tolerance,
                 positive,
             )?,
-            max_curves: self.value(&f.max_curves, &k("max_curves"), d.max_curves, at_least_one)?,
+            max_curves: self.value(
+                &f.max_curves,
+                &k("max_curves"),
+                d.max_curves,
+                count_up_to(CURVE_LIMIT),
+            )?,
             max_order_defects: self.value(
                 &f.max_order_defects,
                 &k("max_order_defects"),
@@ -405,9 +526,12 @@ impl Checker<'_> {
                 d.max_ratio,
                 positive,
             )?,
-            peaks: self.value(&f.spectrum.peaks, "forced.spectrum.peaks", d.peaks, |_| {
-                Ok(())
-            })?,
+            peaks: self.value(
+                &f.spectrum.peaks,
+                "forced.spectrum.peaks",
+                d.peaks,
+                at_most(PEAK_LIMIT),
+            )?,
         })
     }
 
@@ -551,6 +675,49 @@ impl Checker<'_> {
             )?,
             steps: self.steps(&f.steps, "forced.branch.steps", Branch::steps())?,
         })
+    }
+
+    /// Every task's xc lies inside the continuation range of every cycle start
+    /// (the cycles are found by continuation in xc over it), the model's or each
+    /// swept value.
+    pub(super) fn cycle_starts_cover(
+        &self,
+        file: &JobFile,
+        model: &Model,
+        sweep: &Sweep,
+        forced: &Forced,
+    ) -> Result<(), JobError> {
+        let xcs = sweep
+            .0
+            .iter()
+            .find(|(p, _)| *p == Parameter::Xc)
+            .map_or_else(|| vec![model.xc], |(_, v)| v.clone());
+        let tables = file
+            .forced
+            .as_ref()
+            .and_then(|f| f.get_ref().start.as_ref())
+            .map(|list| list.get_ref().as_slice())
+            .unwrap_or_default();
+        for (i, start) in forced.start.iter().enumerate() {
+            let Start::Cycle { range, .. } = start else {
+                continue;
+            };
+            if let Some(xc) = xcs.iter().find(|&&x| x < range[0] || x > range[1]) {
+                let place = tables.get(i).map_or(0..0, |t| {
+                    span(&t.get_ref().range).unwrap_or_else(|| t.span())
+                });
+                return Err(self.error(
+                    place,
+                    "forced.start.range",
+                    format!(
+                        "start {i}: xc = {xc} lies outside the cycle continuation's range \
+                         [{}, {}]",
+                        range[0], range[1]
+                    ),
+                ));
+            }
+        }
+        Ok(())
     }
 
     /// Every task of a forced job needs a forcing frequency: from the model, a
