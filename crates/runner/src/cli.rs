@@ -1,6 +1,7 @@
 //! The command line: `runner JOB.toml [--threads N] [--out DIR] [--quiet]
 //! [--no-plots]` runs a job, `runner check JOB.toml` validates it and prints it
-//! resolved. Exit codes: 0 all branches completed, 1 a branch failed (the others
+//! resolved, `runner slurm JOB.toml --shards N` writes (and submits) Slurm
+//! scripts. Exit codes: 0 all branches completed, 1 a branch failed (the others
 //! still ran) or the files could not be written, 2 a bad job or bad usage
 //! (nothing written).
 
@@ -51,6 +52,9 @@ enum Command {
         /// The job file.
         job: PathBuf,
     },
+    /// Write (and with --submit, submit) a Slurm job array of shards and a
+    /// merge job after it (see jobs/README.md, "On a cluster").
+    Slurm(crate::slurm::SlurmArgs),
 }
 
 const BAD_JOB: u8 = 2;
@@ -60,6 +64,7 @@ pub fn main() -> ExitCode {
     let cli = Cli::parse();
     match (cli.command, cli.job) {
         (Some(Command::Check { job }), _) => check(&job),
+        (Some(Command::Slurm(args)), _) => crate::slurm::main(args),
         (None, Some(path)) => {
             let options = Options {
                 threads: cli.threads.map(usize::from),

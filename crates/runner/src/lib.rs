@@ -12,6 +12,7 @@ pub mod outcome;
 pub mod progress;
 pub mod regions;
 pub mod run;
+pub mod slurm;
 pub mod study;
 pub mod tables;
 pub mod tasks;
