@@ -209,12 +209,22 @@ fn three_shards_on_slurm_merge_to_the_local_tables() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
-/// Whether some finished part (`task-*` folder) lies anywhere below `dir`.
-fn has_part(dir: &Path) -> bool {
-    std::fs::read_dir(dir).is_ok_and(|entries| {
+/// Whether shard 0 has finished a part (a `task-*` folder) but not the shard:
+/// the part lies in a folder of the Slurm folder named for shard 0 other than
+/// the finished `shard-0` (the run's staging folder).
+fn shard0_mid_run(slurm_dir: &Path) -> bool {
+    fn has_part(dir: &Path) -> bool {
+        std::fs::read_dir(dir).is_ok_and(|entries| {
+            entries.flatten().any(|e| {
+                let p = e.path();
+                p.is_dir() && (e.file_name().to_string_lossy().starts_with("task-") || has_part(&p))
+            })
+        })
+    }
+    std::fs::read_dir(slurm_dir).is_ok_and(|entries| {
         entries.flatten().any(|e| {
-            let p = e.path();
-            p.is_dir() && (e.file_name().to_string_lossy().starts_with("task-") || has_part(&p))
+            let name = e.file_name().to_string_lossy().into_owned();
+            name.contains("shard-0") && name != "shard-0" && has_part(&e.path())
         })
     })
 }
@@ -254,7 +264,7 @@ fn a_shard_cancelled_mid_run_and_run_again_alone_merges_to_the_local_tables() {
         if !queued || slurm_dir.join("shard-0").exists() {
             break;
         }
-        if has_part(&slurm_dir) {
+        if shard0_mid_run(&slurm_dir) {
             slurm("scancel", &[&shard]);
             cancelled_mid_run = true;
             break;
@@ -263,15 +273,17 @@ fn a_shard_cancelled_mid_run_and_run_again_alone_merges_to_the_local_tables() {
     }
     wait_for(&[array.clone(), merge.clone()]);
     let first = state(&shard);
-    if cancelled_mid_run && first == "CANCELLED" {
-        // The merge's afterok can no longer be met: the cluster cancels it.
-        assert_eq!(state(&merge), "CANCELLED", "{}", logs(&slurm_dir));
-        assert!(!merged.exists(), "a merge ran without shard 0");
-    } else {
-        eprintln!(
-            "NOTE {name}: shard 0 ended {first} before it could be cancelled mid-run \
-             (a fast machine); running it again alone all the same"
-        );
+    match (cancelled_mid_run, first.as_str()) {
+        (true, "CANCELLED") => {
+            // The merge's afterok can no longer be met: the cluster cancels it.
+            assert_eq!(state(&merge), "CANCELLED", "{}", logs(&slurm_dir));
+            assert!(!merged.exists(), "a merge ran without shard 0");
+        }
+        (_, "COMPLETED") => eprintln!(
+            "NOTE {name}: shard 0 completed before it could be cancelled mid-run; \
+             running it again alone all the same"
+        ),
+        _ => panic!("shard 0 ended {first}\n{}", logs(&slurm_dir)),
     }
     // Shard 0 again, alone, then the merge after it (as the scripts say).
     let array_script = slurm_dir.join("array.sbatch");
