@@ -1,9 +1,10 @@
 //! The command line: `runner JOB.toml [--threads N] [--out DIR] [--quiet]
 //! [--no-plots] [--resume] [--shard K/N]` runs a job, `runner check JOB.toml`
 //! validates it and prints it resolved, `runner merge OUT SHARD_DIR...` joins the
-//! shard folders of `--shard` runs. Exit codes: 0 all tasks completed, 1 a task
-//! failed (the others still ran) or the files could not be written, 2 a bad job
-//! or bad usage (nothing written).
+//! shard folders of `--shard` runs, `runner slurm JOB.toml --shards N` writes
+//! (and submits) Slurm scripts for them. Exit codes: 0 all tasks completed, 1 a
+//! task failed (the others still ran) or the files could not be written, 2 a bad
+//! job or bad usage (nothing written).
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -87,6 +88,9 @@ enum Command {
         #[command(flatten)]
         common: Common,
     },
+    /// Write (and with --submit, submit) a Slurm job array of shards and a
+    /// merge job after it (see README.md, "On a cluster").
+    Slurm(crate::slurm::SlurmArgs),
 }
 
 const BAD_JOB: u8 = 2;
@@ -109,6 +113,7 @@ pub fn main() -> ExitCode {
     let cli = Cli::parse();
     match (cli.command, cli.job.as_slice()) {
         (Some(Command::Check { job }), _) => check(&job),
+        (Some(Command::Slurm(args)), _) => crate::slurm::main(args),
         (
             Some(Command::Merge {
                 out,

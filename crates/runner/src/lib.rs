@@ -23,6 +23,7 @@ pub mod read;
 pub mod regions;
 pub mod run;
 pub mod shard;
+pub mod slurm;
 pub mod study;
 pub mod tables;
 pub mod tasks;
