@@ -1,4 +1,4 @@
-//! The traveling joint's xc study with the reference parameters (MODEL.md
+//! The traveling joint's xc study with the reference parameters (docs/model.md
 //! section 7): the equilibrium branch with its two Hopf points, and the whole
 //! cycle branch from the first Hopf point back to the second, n = 5, with Floquet
 //! multipliers at every point by monodromy and by Hill's method. Target for a

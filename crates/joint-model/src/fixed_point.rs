@@ -239,7 +239,7 @@ mod tests {
                 "{r1} {r2}"
             );
             assert!(fp.discriminant <= 0.0);
-            // MODEL.md section 7: about (-0.26 ro, -0.03 ro) near xc = -1.5.
+            // docs/model.md section 7: about (-0.26 ro, -0.03 ro) near xc = -1.5.
             assert!(z1 < 0.0 && z1.abs() < 0.5 * p.ro);
         }
     }

@@ -1,8 +1,8 @@
-//! The forced response of Section 5 (MODEL.md section 6): the paper's four cases in
+//! The forced response of Section 5 (docs/model.md section 6): the paper's four cases in
 //! SI units, eccentricity `e` [m] and spindle frequency [Hz], and their
 //! dimensionless form.
 //!
-//! With the reference set (MODEL.md section 7) the forcing enters as `eps / ro =
+//! With the reference set (docs/model.md section 7) the forcing enters as `eps / ro =
 //! e / r`, the eccentricity over the depth of cut (eq. (23)-(25): both are
 //! normalized by `L/2`), and the spindle frequency as `Omega / omega0`, the time
 //! unit being `1 / omega0`, `omega0 = sqrt(Q/m) = 930 rad/s`.
@@ -62,7 +62,7 @@ pub struct ForcedCase {
     pub paper: PaperResponse,
 }
 
-/// The four cases of MODEL.md section 6 (the paper's Figures 8-11).
+/// The four cases of docs/model.md section 6 (the paper's Figures 8-11).
 pub const PAPER_CASES: [ForcedCase; 4] = [
     ForcedCase {
         figure: 8,

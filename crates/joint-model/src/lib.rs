@@ -2,7 +2,7 @@
 //! support on a cubic metal-plastic contact layer, cut by a tool whose force couples
 //! the two modes. Parameters, the fixed point, its stability, the analytic criteria
 //! and boundaries, and the equations of motion. Equation numbers are the paper's;
-//! `shared/MODEL.md` writes them out with correct signs.
+//! the repository's `docs/model.md` writes them out with correct signs.
 
 pub mod criteria;
 pub mod damping;

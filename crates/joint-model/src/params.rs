@@ -1,4 +1,4 @@
-//! Parameter sets of the traveling joint: physical (SI), normalized (MODEL.md
+//! Parameter sets of the traveling joint: physical (SI), normalized (docs/model.md
 //! section 1, the paper's equations (7), (19)-(28)) and dimensionless (m1 = 1, Q = 1).
 
 use serde::{Deserialize, Serialize};
@@ -84,7 +84,7 @@ fn damping_ratio(value: f64) -> Result<(), ParamError> {
     }
 }
 
-/// The traveling joint in SI units (MODEL.md section 7).
+/// The traveling joint in SI units (docs/model.md section 7).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PhysicalParams {
@@ -122,7 +122,7 @@ pub struct PhysicalParams {
     pub cs: f64,
 }
 
-/// The normalized parameters of MODEL.md section 1: lengths over L/2, rotation as
+/// The normalized parameters of docs/model.md section 1: lengths over L/2, rotation as
 /// is, forces and stiffnesses still dimensional.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -158,7 +158,7 @@ pub struct NormalizedParams {
 }
 
 impl PhysicalParams {
-    /// The reference set of MODEL.md section 7 at tool point xc = -1.5 (normalized),
+    /// The reference set of docs/model.md section 7 at tool point xc = -1.5 (normalized),
     /// yc = 2, with no eccentricity.
     pub fn reference() -> Self {
         let (m, l, b) = (50.0, 0.5, 0.05);
@@ -215,7 +215,7 @@ impl PhysicalParams {
         )
     }
 
-    /// The normalized set (MODEL.md section 1): lengths over L/2, eq. (7), (19).
+    /// The normalized set (docs/model.md section 1): lengths over L/2, eq. (7), (19).
     pub fn normalized(&self) -> Result<NormalizedParams, ParamError> {
         self.validate()?;
         let half = self.l / 2.0;
@@ -240,11 +240,11 @@ impl PhysicalParams {
     }
 }
 
-/// sigma = s ro^2 of the reference set (MODEL.md section 7).
+/// sigma = s ro^2 of the reference set (docs/model.md section 7).
 pub const REFERENCE_SIGMA: f64 = 3.4;
 
 impl NormalizedParams {
-    /// The reference set of MODEL.md section 7 in dimensionless form, xc = -1.5.
+    /// The reference set of docs/model.md section 7 in dimensionless form, xc = -1.5.
     pub fn reference() -> Self {
         PhysicalParams::reference()
             .normalized()
@@ -291,7 +291,7 @@ impl NormalizedParams {
     }
 
     /// sigma = s ro^2, the one combination of s and ro the dynamics of z/ro depend on
-    /// (MODEL.md section 2).
+    /// (docs/model.md section 2).
     pub fn sigma(&self) -> f64 {
         self.s() * self.ro * self.ro
     }

@@ -204,7 +204,7 @@ mod tests {
 
     #[test]
     fn reference_set_along_xc_at_yc_2() {
-        // MODEL.md section 7: unstable on one interval of xc, stable at -1.7.
+        // docs/model.md section 7: unstable on one interval of xc, stable at -1.7.
         assert_eq!(at(-1.7, 2.0).classify(), Stability::Stable);
         let states: Vec<bool> = (0..=400)
             .map(|i| at(-2.0 + 0.005 * f64::from(i), 2.0).classify().is_stable())

@@ -1,4 +1,4 @@
-//! The traveling joint with the reference parameters (MODEL.md section 7) along xc
+//! The traveling joint with the reference parameters (docs/model.md section 7) along xc
 //! at yc = 2, checked against independent computations: the Hopf points against
 //! the eigenvalues of the linearization and the Routh-Hurwitz sign change, the
 //! absolute and relative equations against each other, the harmonic-balance

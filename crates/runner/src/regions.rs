@@ -1,4 +1,4 @@
-//! The regions along the continuation parameter (MODEL.md section 5): intervals
+//! The regions along the continuation parameter (docs/model.md section 5): intervals
 //! bounded by the Hopf points of the equilibrium branch and the folds of the
 //! periodic branches, each described by the fixed point's stability and the
 //! numbers of stable and unstable cycles at its midpoint, and named I-VI when the
@@ -33,7 +33,7 @@ pub struct Region {
     pub name: String,
 }
 
-/// The paper's six regions in order of increasing xc (MODEL.md section 5 table).
+/// The paper's six regions in order of increasing xc (docs/model.md section 5 table).
 const PAPER: [(bool, usize, usize); 6] = [
     (true, 0, 0),
     (true, 1, 1),

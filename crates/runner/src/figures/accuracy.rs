@@ -1,5 +1,5 @@
 //! Figure 7, second part: the accuracy norm along the periodic branches on a log
-//! scale, the distance of the trivial Floquet multiplier from 1 (MODEL.md
+//! scale, the distance of the trivial Floquet multiplier from 1 (docs/model.md
 //! section 5). It measures the HB error only when the multipliers come from the
 //! monodromy matrix; with Hill's method the trivial multiplier is 1 by
 //! construction, so the figure is not drawn for `floquet = "hill"`.

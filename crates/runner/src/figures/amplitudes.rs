@@ -1,6 +1,6 @@
 //! Figures 4 and 5 of the paper: the limit-cycle radii R1, R2 and biases B1, B2
 //! of (54) against the continuation parameter, (a) translation over (b)
-//! rotation, relative to the depth of cut ro (amplitudes scale with ro, MODEL.md
+//! rotation, relative to the depth of cut ro (amplitudes scale with ro, docs/model.md
 //! section 2). The fixed point is the zero line (the cycles are measured from
 //! it); with one task the regions are shaded and named.
 

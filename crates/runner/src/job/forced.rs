@@ -1,7 +1,7 @@
 //! `[forced]` as it runs (kinds `forced`, `forced_map`, `forced_branch`): every
 //! value checked and every default filled in, in the shape of the job file so that
 //! `runner check` prints it back. The defaults are the joint's standard reading of
-//! a forced motion, `joint_model::forced::analysis_settings` (MODEL.md section 6).
+//! a forced motion, `joint_model::forced::analysis_settings` (docs/model.md section 6).
 
 use continuation::forced::AnalysisSettings;
 use joint_model::family::Parameter;
@@ -210,7 +210,7 @@ pub const DEFAULT_MAX_STEPS: usize = 10_000_000;
 /// Periods of the record written to `timeseries.csv` (the last ones).
 pub const DEFAULT_TIMESERIES_PERIODS: usize = 100;
 /// Harmonics of the self-excited cycles a run starts on (the paper's n = 5,
-/// MODEL.md section 5).
+/// docs/model.md section 5).
 pub const DEFAULT_CYCLE_HARMONICS: usize = 5;
 /// Harmonics of a forced response curve.
 pub const DEFAULT_BRANCH_HARMONICS: usize = 7;

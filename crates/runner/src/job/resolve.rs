@@ -115,7 +115,7 @@ fn grid_count(v: usize) -> Result<(), String> {
     }
 }
 
-/// The admissible values of a dimensionless parameter (MODEL.md sections 1, 7).
+/// The admissible values of a dimensionless parameter (docs/model.md sections 1, 7).
 fn parameter_value(p: Parameter, v: f64) -> Result<(), String> {
     match p {
         Parameter::Xc | Parameter::Yc | Parameter::Fx => finite(v),

@@ -1,7 +1,7 @@
 //! The job as it runs: every value checked and every default filled in. It has the
 //! shape of the job file, so `runner check` prints it as a job file and the
 //! manifest records it as JSON. The defaults are the project's reference study
-//! (MODEL.md section 7, the paper's Section 4).
+//! (docs/model.md section 7, the paper's Section 4).
 
 use std::fmt;
 
@@ -32,7 +32,7 @@ pub enum JobKind {
 }
 
 impl JobKind {
-    /// Whether the job is forced (eps cos(Omega t), MODEL.md section 6).
+    /// Whether the job is forced (eps cos(Omega t), docs/model.md section 6).
     pub fn is_forced(self) -> bool {
         matches!(
             self,
@@ -136,7 +136,7 @@ pub struct Job {
     pub output: Output,
 }
 
-/// The dimensionless model parameters (m1 = 1, Q = 1; MODEL.md section 2).
+/// The dimensionless model parameters (m1 = 1, Q = 1; docs/model.md section 2).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Model {
     /// sigma = s ro^2.
@@ -162,7 +162,7 @@ fn is_zero(v: &f64) -> bool {
 }
 
 impl Default for Model {
-    /// The reference set, with sigma as the exact constant of MODEL.md section 7.
+    /// The reference set, with sigma as the exact constant of docs/model.md section 7.
     fn default() -> Self {
         Self {
             sigma: REFERENCE_SIGMA,

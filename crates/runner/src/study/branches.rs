@@ -1,4 +1,4 @@
-//! One task of a branch job (MODEL.md sections 3-5): the equilibrium branch in
+//! One task of a branch job (docs/model.md sections 3-5): the equilibrium branch in
 //! absolute coordinates with its Hopf points, then a periodic branch of the
 //! relative system (32) from the first Hopf point and from every further Hopf
 //! point that no branch has returned to.

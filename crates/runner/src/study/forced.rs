@@ -1,4 +1,4 @@
-//! One task of a forced job (MODEL.md section 6, the paper's Section 5): the
+//! One task of a forced job (docs/model.md section 6, the paper's Section 5): the
 //! relative system (32) under its eccentricity forcing eps cos(Omega t), run from
 //! each start through a transient and a record, then read: the stroboscopic
 //! section, an optional plane section, the power spectra of u1 and u2 with their

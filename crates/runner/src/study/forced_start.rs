@@ -1,6 +1,6 @@
 //! The initial state of a forced run, in the relative coordinates `(u1, u2, u1',
 //! u2')` of (32): next to the fixed point, on a self-excited cycle of the
-//! unforced system at the task's xc (MODEL.md section 5), or given.
+//! unforced system at the task's xc (docs/model.md section 5), or given.
 //!
 //! The cycles at xc are found as the branch job finds them (equilibria along xc,
 //! a periodic branch from each Hopf point not yet covered, [`super::branches`]),

@@ -1,5 +1,5 @@
 //! The harmonic count `harmonics = "auto"`: the smallest odd n from the paper's
-//! n = 5 (MODEL.md section 5) whose periodic branch agrees with the one at n + 2,
+//! n = 5 (docs/model.md section 5) whose periodic branch agrees with the one at n + 2,
 //! compared on what the tables report: the fold locations in the parameter and the
 //! largest radii R1, R2 of (54).
 
