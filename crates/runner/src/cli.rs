@@ -9,10 +9,10 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
-use crate::job;
 use crate::progress::Mode;
 use crate::run::{self, Options};
 use crate::tasks;
+use crate::{compare, golden, job};
 
 /// Batch bifurcation continuation of the Ravve-Gottlieb-Yarnitzky traveling
 /// joint: equilibrium and periodic branches, regions I-VI, stability maps.
@@ -51,6 +51,27 @@ enum Command {
         /// The job file.
         job: PathBuf,
     },
+    /// Print the golden quantities of a result folder (Hopf points, folds, regions,
+    /// map cell counts, kinds of forced motion) as a golden file for `compare`.
+    Golden {
+        /// The result folder.
+        dir: PathBuf,
+        /// Write the golden file here instead of standard output.
+        #[arg(short = 'o', long = "output")]
+        output: Option<PathBuf>,
+    },
+    /// Compare a result folder with a golden file or another result folder; exit 0
+    /// when every quantity agrees, 1 when one moved, appeared or vanished, 2 on bad input.
+    Compare {
+        /// The new result folder.
+        dir: PathBuf,
+        /// The golden file (from `runner golden`) or a result folder.
+        golden: PathBuf,
+        /// Tolerance: X for every quantity, or NAME=X for one (e.g. fold=1e-3);
+        /// repeatable. Default: the golden file's, from the job's own accuracy.
+        #[arg(long)]
+        tolerance: Vec<String>,
+    },
 }
 
 const BAD_JOB: u8 = 2;
@@ -60,6 +81,15 @@ pub fn main() -> ExitCode {
     let cli = Cli::parse();
     match (cli.command, cli.job) {
         (Some(Command::Check { job }), _) => check(&job),
+        (Some(Command::Golden { dir, output }), _) => golden::main(&dir, output.as_deref()),
+        (
+            Some(Command::Compare {
+                dir,
+                golden,
+                tolerance,
+            }),
+            _,
+        ) => compare::main(&dir, &golden, &tolerance),
         (None, Some(path)) => {
             let options = Options {
                 threads: cli.threads.map(usize::from),

@@ -4,13 +4,16 @@
 //! (numerics in [`study`], [`regions`]) -> [`tables::Table`]s -> files ([`write`]).
 
 pub mod cli;
+pub mod compare;
 pub mod figures;
 pub mod forced;
+pub mod golden;
 pub mod job;
 pub mod manifest;
 pub mod outcome;
 pub mod progress;
 pub mod regions;
+pub mod report;
 pub mod run;
 pub mod study;
 pub mod tables;
