@@ -1,15 +1,17 @@
 //! CI regression on the region boundaries: runs `jobs/xc_sweep.toml` through the
-//! built binary and compares the Hopf points, the folds of the periodic branch,
-//! its return to the second Hopf point and the region sequence with
-//! `tests/golden/xc_sweep.toml`.
+//! built binary and checks it with `runner compare` against
+//! `tests/golden/xc_sweep.toml` (the Hopf points with their criticality, the folds
+//! of the periodic branch, its return to the second Hopf point, the regions and
+//! their bounds), the way a user's CI does (docs/ci.md).
 //!
-//! Tolerance: 1e-4 in xc. Raising the harmonics from n = 5 to 7 moves the folds by
-//! at most 5.9e-6 (n = 7 to 9 by 6e-8; see the golden file), and the Hopf points
-//! are located to 1e-8 on the equilibrium branch. So 1e-4 is more than ten times
-//! the truncation error of the method itself: a change of step control, phase
-//! condition or Floquet method that leaves the solution as accurate as it is does
-//! not trip it. It is also 500 times smaller than the narrowest region (IV, 0.056
-//! wide): any change that moves a boundary visibly fails.
+//! Tolerance: the golden file's, 1e-4 in xc (the job's `auto_tolerance`). Raising
+//! the harmonics from n = 5 to 7 moves the folds by at most 5.9e-6 (n = 7 to 9 by
+//! 6e-8; see the golden file), and the Hopf points are located to 1e-8 on the
+//! equilibrium branch. So 1e-4 is more than ten times the truncation error of the
+//! method itself: a change of step control, phase condition or Floquet method that
+//! leaves the solution as accurate as it is does not trip it. It is also 500 times
+//! smaller than the narrowest region (IV, 0.056 wide): any change that moves a
+//! boundary visibly fails.
 
 mod common;
 
@@ -17,37 +19,29 @@ use common::{repo, runner, scratch, Csv};
 use joint_model::{Linearization, NormalizedParams};
 use serde::Deserialize;
 
-const TOLERANCE: f64 = 1e-4;
-const RETURN_TOLERANCE: f64 = 1e-3;
-
 #[derive(Deserialize)]
 struct Probe {
     xc: f64,
     region: String,
 }
 
+/// The probes of the golden file (`runner compare` reads the rest).
 #[derive(Deserialize)]
-struct Golden {
-    hopf: Vec<f64>,
-    criticality: Vec<String>,
-    folds: Vec<f64>,
-    regions: Vec<String>,
+struct Probes {
     probe: Vec<Probe>,
 }
 
-fn close(name: &str, got: &[f64], want: &[f64]) {
-    assert_eq!(got.len(), want.len(), "{name}: {got:?} vs golden {want:?}");
-    for (g, w) in got.iter().zip(want) {
-        assert!(
-            (g - w).abs() < TOLERANCE,
-            "{name}: {g} vs golden {w} (tolerance {TOLERANCE})"
-        );
-    }
+fn text(out: &std::process::Output) -> String {
+    format!(
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    )
 }
 
 #[test]
 fn xc_sweep_matches_the_golden_boundaries_and_regions() {
-    let golden: Golden = toml::from_str(
+    let golden: Probes = toml::from_str(
         &std::fs::read_to_string(repo().join("tests/golden/xc_sweep.toml")).unwrap(),
     )
     .unwrap();
@@ -66,43 +60,83 @@ fn xc_sweep_matches_the_golden_boundaries_and_regions() {
         String::from_utf8_lossy(&run.stderr)
     );
 
-    let special = Csv::read(&out.join("special_points.csv"));
-    let values = |kind: &str| -> Vec<f64> {
-        special
-            .rows_where("kind", kind)
-            .iter()
-            .map(|r| special.number(r, "parameter"))
-            .collect()
-    };
-    close("hopf", &values("hopf"), &golden.hopf);
-    close("folds", &values("fold"), &golden.folds);
-    // The branch ends where it returns to the second Hopf point. That point is
-    // interpolated linearly in a11 between the last two branch points, where the
-    // parameter is quadratic in the amplitude, so it is only as good as the last
-    // step: it is compared with the runner's own return tolerance (1e-3).
-    let back = values("return_to_equilibrium");
-    assert_eq!(back.len(), 1, "{back:?}");
+    let golden_file = repo().join("tests/golden/xc_sweep.toml");
+    let cmp = runner(&[
+        "compare",
+        out.to_str().unwrap(),
+        golden_file.to_str().unwrap(),
+    ]);
+    assert_eq!(cmp.status.code(), Some(0), "{}", text(&cmp));
     assert!(
-        (back[0] - golden.hopf[1]).abs() < RETURN_TOLERANCE,
-        "{back:?}"
+        String::from_utf8_lossy(&cmp.stdout).contains("32 compared: 32 ok"),
+        "{}",
+        text(&cmp)
     );
-    let details = special.column("details");
-    for (row, want) in special
-        .rows_where("kind", "hopf")
-        .iter()
-        .zip(&golden.criticality)
-    {
-        assert!(
-            row[details].contains(&format!("criticality={want}")),
-            "{}",
-            row[details]
-        );
-    }
+
+    // What `runner golden` writes of this run reads back as the same quantities.
+    let regenerated = runner(&["golden", out.to_str().unwrap()]);
+    assert_eq!(regenerated.status.code(), Some(0), "{}", text(&regenerated));
+    let fresh = out.join("fresh.toml");
+    std::fs::write(&fresh, &regenerated.stdout).unwrap();
+    let cmp = runner(&["compare", out.to_str().unwrap(), fresh.to_str().unwrap()]);
+    assert_eq!(cmp.status.code(), Some(0), "{}", text(&cmp));
+
+    // A boundary moved by 1e-3 (ten tolerances) is reported, and fails.
+    let golden_text = std::fs::read_to_string(&golden_file).unwrap();
+    let moved = out.join("moved.toml");
+    std::fs::write(
+        &moved,
+        golden_text.replacen("-1.6671526941088355", "-1.6681526941088355", 1),
+    )
+    .unwrap();
+    let cmp = runner(&["compare", out.to_str().unwrap(), moved.to_str().unwrap()]);
+    assert_eq!(cmp.status.code(), Some(1), "{}", text(&cmp));
+    let table = String::from_utf8_lossy(&cmp.stdout);
+    assert!(
+        table
+            .lines()
+            .any(|l| l.contains("fold") && l.contains("1.000e-3") && l.ends_with("moved")),
+        "{table}"
+    );
+    // ... unless its tolerance is raised, for that quantity or for all.
+    let cmp = runner(&[
+        "compare",
+        out.to_str().unwrap(),
+        moved.to_str().unwrap(),
+        "--tolerance",
+        "fold=2e-3",
+    ]);
+    assert_eq!(cmp.status.code(), Some(0), "{}", text(&cmp));
+    let cmp = runner(&[
+        "compare",
+        out.to_str().unwrap(),
+        moved.to_str().unwrap(),
+        "--tolerance",
+        "2e-3",
+    ]);
+    assert_eq!(cmp.status.code(), Some(0), "{}", text(&cmp));
+    // Bad input: no such golden file, a golden of another kind, a bad tolerance.
+    let none = runner(&["compare", out.to_str().unwrap(), "no/such/file.toml"]);
+    assert_eq!(none.status.code(), Some(2), "{}", text(&none));
+    let other = out.join("other.toml");
+    std::fs::write(
+        &other,
+        golden_text.replace("kind = \"branches\"", "kind = \"forced\""),
+    )
+    .unwrap();
+    let cmp = runner(&["compare", out.to_str().unwrap(), other.to_str().unwrap()]);
+    assert_eq!(cmp.status.code(), Some(2), "{}", text(&cmp));
+    let cmp = runner(&[
+        "compare",
+        out.to_str().unwrap(),
+        golden_file.to_str().unwrap(),
+        "--tolerance",
+        "fold=-1",
+    ]);
+    assert_eq!(cmp.status.code(), Some(2), "{}", text(&cmp));
 
     let regions = Csv::read(&out.join("regions.csv"));
     let name = regions.column("name");
-    let names: Vec<&str> = regions.rows.iter().map(|r| r[name].as_str()).collect();
-    assert_eq!(names, golden.regions);
     for p in &golden.probe {
         let inside: Vec<&str> = regions
             .rows
