@@ -4,13 +4,19 @@
 The documented example of plotting the tables elsewhere (the runner draws its
 own figures; this script is a convenience). It reads equilibria.csv, cycles.csv,
 special_points.csv, regions.csv and manifest.json (columns in results/README.md)
-and writes py_fig4_radii.png, py_fig5_biases.png and py_fig6_frequency.png:
+and writes py_fig4_radii.png, py_fig5_biases.png and (kind "branches")
+py_fig6_frequency.png:
 
     pip install -r scripts/requirements.txt
     python3 scripts/plot_branches.py results/xc_sweep [--out DIR]
 
-Stable pieces solid, unstable dashed; the tasks of a sweep overlaid, one colour
-each; with a single task the regions shaded and named.
+Folders of kind "branches" (the xc study, the yc family) and "forced_branch"
+(a forced response curve in eps or Omega) are drawn; any other kind (stability
+maps, forced time series and maps, which the runner draws itself) is refused
+with a message saying so. Stable pieces solid, unstable dashed; Hopf points (H),
+folds (LP), period doublings (PD), tori (NS) and branch points (BP) marked and
+labelled on the branch; the tasks of a sweep overlaid, one colour each; with a
+single task the regions shaded and named.
 """
 
 import argparse
@@ -62,6 +68,19 @@ def pieces(rows, key, stable_of):
     return [(2 * sum(map(stable_of, p)) > len(p), p) for _, p in out]
 
 
+def on_branch(cycles, special, index, cycle_value):
+    """Where the index-th special point of its branch sits on the branch: a
+    branch's segment goes up by one after each of its special points, so the
+    point is the first row of the next segment (the nearest parameter if not)."""
+    rows = [r for r in cycles if r["branch"] == special["branch"]]
+    after = [r for r in rows if int(r["segment"]) == index + 1]
+    if not after:
+        if not rows:
+            return None
+        after = [min(rows, key=lambda r: abs(num(r, "parameter") - num(special, "parameter")))]
+    return cycle_value(after[0])
+
+
 def draw(ax, job, cycle_value, fixed_value, hopf_value):
     """One panel: every task's cycles (thick), fixed point (thin), marks."""
     tasks = sorted(set(job["cycles"]) | set(job["equilibria"]))
@@ -83,13 +102,21 @@ def draw(ax, job, cycle_value, fixed_value, hopf_value):
             x = [num(r, "parameter") for r in p]
             ax.plot(x, [fixed_value(r) for r in p], color=fixed_color, lw=1,
                     ls="-" if ok else "--")
+        seen = defaultdict(int)
         for s in job["special"].get(task, []):
+            index = seen[s["branch"]]
+            seen[s["branch"]] += 1
             if s["kind"] == "hopf":
                 at = (num(s, "parameter"), hopf_value(s))
                 ax.plot(*at, "o", mfc="w", mec="k")
                 ax.annotate("H", at, xytext=(5, 6), textcoords="offset points")
             elif s["kind"] in MARKS:
-                ax.axvline(num(s, "parameter"), color="0.6", lw=0.6, ls=":")
+                y = on_branch(cycles, s, index, cycle_value)
+                if y is None:
+                    continue
+                at = (num(s, "parameter"), y / job["ro"])
+                ax.plot(*at, "s", ms=5, mfc="w", mec=fixed_color)
+                ax.annotate(MARKS[s["kind"]], at, xytext=(5, -12), textcoords="offset points")
     if single:
         for k, r in enumerate(job["regions"].get(tasks[0], [])):
             a, b = num(r, "start"), num(r, "end")
@@ -109,8 +136,21 @@ def main():
     out = args.out or args.folder
     out.mkdir(parents=True, exist_ok=True)
 
-    manifest = json.loads((args.folder / "manifest.json").read_text())
+    manifest_path = args.folder / "manifest.json"
+    if not manifest_path.exists():
+        raise SystemExit(f"{args.folder}: no manifest.json (not a runner result folder)")
+    manifest = json.loads(manifest_path.read_text())
     resolved = manifest["job"]
+    kind = resolved.get("kind", "branches")
+    if kind == "branches":
+        parameter = resolved["continuation"]["parameter"]
+    elif kind == "forced_branch":
+        parameter = resolved["forced"]["branch"]["parameter"]
+    else:
+        raise SystemExit(
+            f"{args.folder}: a {kind!r} job has no branches to draw; this script redraws "
+            "kinds 'branches' and 'forced_branch' (the runner draws its own figures for "
+            f"{kind!r} in the folder)")
     cycles, equilibria = read(args.folder, "cycles"), read(args.folder, "equilibria")
     if not cycles and not equilibria:
         raise SystemExit(f"{args.folder}: no cycles.csv or equilibria.csv")
@@ -125,8 +165,6 @@ def main():
         # Amplitudes over the depth of cut (a swept ro is not rescaled here).
         "ro": resolved["model"]["ro"],
     }
-    parameter = resolved["continuation"]["parameter"]
-
     for stem, title, symbol, keys in [
         ("py_fig4_radii", "Limit-cycle radii", "R", ("r1", "r2")),
         ("py_fig5_biases", "Limit-cycle biases", "B", ("b1", "b2")),
@@ -140,6 +178,10 @@ def main():
         fig.savefig(out / f"{stem}.png", dpi=100)
         plt.close(fig)
 
+    if kind != "branches":
+        # A forced branch's frequency is the forcing's: nothing to draw.
+        print(f"wrote py_fig4_radii.png, py_fig5_biases.png in {out}")
+        return
     fig, ax = plt.subplots(figsize=(12, 7))
     job["ro"] = 1.0
     draw(ax, job, lambda r: num(r, "frequency"), lambda r: abs(num(r, "im1")),
