@@ -5,7 +5,7 @@
 //! greyscale too. One figure per task.
 
 use plotters::coord::Shift;
-use plotters::prelude::{Circle, DrawingArea, DrawingBackend, PathElement, Text};
+use plotters::prelude::{Circle, DrawingArea, DrawingBackend, PathElement, Rectangle, Text};
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use plotters::style::Color;
 
@@ -134,6 +134,20 @@ impl Multipliers<'_> {
                 y.end - 0.02 * (y.end - y.start),
             );
             chart.draw_series(std::iter::once(Text::new(note, corner, style)))?;
+            // The colour key: the point colours from the first to the last point,
+            // a bar under the note.
+            let (w, h) = (x.end - x.start, y.end - y.start);
+            let (left, top) = (x.start + 0.03 * w, y.end - 0.075 * h);
+            let steps = 40;
+            chart.draw_series((0..steps).map(|k| {
+                let f = f64::from(k) / f64::from(steps);
+                let a = (left + 0.45 * w * f, top);
+                let b = (
+                    left + 0.45 * w * (f + 1.0 / f64::from(steps)),
+                    top - 0.025 * h,
+                );
+                Rectangle::new([a, b], style::viridis(0.9 * f).filled())
+            }))?;
         }
         Ok(())
     }
