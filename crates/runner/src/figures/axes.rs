@@ -349,9 +349,9 @@ where
 
 /// Labelled special-point markers, drawn after the curves: open circles, and
 /// each label on a white patch at the first spot around its circle (above
-/// right, above left, below right, below left) inside the plot that covers no
-/// label placed before it; a label with no free spot is left out (its circle
-/// stays).
+/// right, above left, below right, below left, right, left, then one row
+/// further up or down) inside the plot that covers no marker and no label
+/// placed before it; a label with no free spot is left out (its circle stays).
 #[derive(Debug, Default)]
 pub struct Markers {
     items: Vec<((f64, f64), String)>,
@@ -386,12 +386,29 @@ impl Markers {
         let (xs, ys) = chart.plotting_area().get_pixel_range();
         let within =
             |p: &Patch| p.0 >= xs.start && p.2 <= xs.end && p.1 >= ys.start && p.3 <= ys.end;
-        let mut placed: Vec<Patch> = Vec::new();
+        // Every circle is taken before any label: a label never covers a
+        // neighbouring marker (folds of nearby tasks sit close together).
+        let mut placed: Vec<Patch> = inside
+            .iter()
+            .map(|(at, _)| {
+                let (px, py) = chart.backend_coord(at);
+                (px - 8, py - 8, px + 8, py + 8)
+            })
+            .collect();
         for (at, label) in inside.iter().map(|&(at, l)| (*at, l.as_str())) {
             let (w, h) = font.font.box_size(label).unwrap_or((30, style::NOTE));
             let (w, h) = (w as i32 + 4, h as i32 + 4);
             let (px, py) = chart.backend_coord(&at);
-            let spots = [(9, -10 - h), (-9 - w, -10 - h), (9, 10), (-9 - w, 10)];
+            let spots = [
+                (9, -10 - h),
+                (-9 - w, -10 - h),
+                (9, 10),
+                (-9 - w, 10),
+                (12, -h / 2),
+                (-12 - w, -h / 2),
+                (9, -12 - 2 * h),
+                (9, 12 + h),
+            ];
             let free = spots.into_iter().find(|&(dx, dy)| {
                 let patch = (px + dx, py + dy, px + dx + w, py + dy + h);
                 within(&patch) && !placed.iter().any(|p| overlaps(p, &patch))
