@@ -349,12 +349,14 @@ where
 
 /// Labelled special-point markers, drawn after the curves: open circles, and
 /// each label on a white patch at the first spot around its circle (above
-/// right, above left, below right, below left, right, left, then one row
-/// further up or down) inside the plot that covers no marker and no label
-/// placed before it; a label with no free spot is left out (its circle stays).
+/// right, above left, below right, below left, above, right, left, then one row
+/// further up or down) inside the plot that covers no marker, no segment kept
+/// clear and no label placed before it; a label with no free spot is left out (its circle stays).
 #[derive(Debug, Default)]
 pub struct Markers {
     items: Vec<((f64, f64), String)>,
+    /// Segments (data coordinates) no label may cover, e.g. spectral lines.
+    clear: Vec<((f64, f64), (f64, f64))>,
 }
 
 /// A pixel rectangle: left, top, right, bottom.
@@ -368,6 +370,11 @@ impl Markers {
     /// A marker labelled `label` at `at` (data coordinates).
     pub fn push(&mut self, at: (f64, f64), label: impl Into<String>) {
         self.items.push((at, label.into()));
+    }
+
+    /// Keeps the segment from `a` to `b` (data coordinates) free of labels.
+    pub fn keep_clear(&mut self, a: (f64, f64), b: (f64, f64)) {
+        self.clear.push((a, b));
     }
 
     /// Draws every marker inside the chart.
@@ -395,6 +402,10 @@ impl Markers {
                 (px - 8, py - 8, px + 8, py + 8)
             })
             .collect();
+        for (a, b) in &self.clear {
+            let ((ax, ay), (bx, by)) = (chart.backend_coord(a), chart.backend_coord(b));
+            placed.push((ax.min(bx) - 1, ay.min(by), ax.max(bx) + 1, ay.max(by)));
+        }
         for (at, label) in inside.iter().map(|&(at, l)| (*at, l.as_str())) {
             let (w, h) = font.font.box_size(label).unwrap_or((30, style::NOTE));
             let (w, h) = (w as i32 + 4, h as i32 + 4);
@@ -404,6 +415,7 @@ impl Markers {
                 (-9 - w, -10 - h),
                 (9, 10),
                 (-9 - w, 10),
+                (-w / 2, -12 - h),
                 (12, -h / 2),
                 (-12 - w, -h / 2),
                 (9, -12 - 2 * h),

@@ -259,8 +259,18 @@ impl ForcedResponse {
             ..self.line()
         };
         axes::curve(&mut chart, &points, line)?;
-        // Each labelled peak is marked on the curve, at the sample nearest to it.
+        // Each labelled peak is marked on the curve, at the sample nearest to it;
+        // no label box hides the line of another peak.
         let mut markers = Markers::default();
+        let bottom = chart.y_range().start;
+        for &(ratio, _) in &self.peaks {
+            let nearest = points
+                .iter()
+                .min_by(|a, b| (a.0 - ratio).abs().total_cmp(&(b.0 - ratio).abs()));
+            if let Some(&(x, top)) = nearest {
+                markers.keep_clear((x, bottom), (x, top));
+            }
+        }
         for &(ratio, _) in self.peaks.iter().filter(|p| p.1 <= LABELLED_PEAKS) {
             let nearest = points
                 .iter()
