@@ -8,9 +8,11 @@
 
 pub mod checksum;
 pub mod cli;
+pub mod compare;
 pub mod figures;
 pub mod folder;
 pub mod forced;
+pub mod golden;
 pub mod isolate;
 pub mod job;
 pub mod manifest;
@@ -21,6 +23,7 @@ pub mod preflight;
 pub mod progress;
 pub mod read;
 pub mod regions;
+pub mod report;
 pub mod run;
 pub mod shard;
 pub mod slurm;

@@ -310,8 +310,11 @@ pub fn finish(
     };
     let manifest = serde_json::to_value(&manifest)
         .map_err(|e| RunError::write(manifest::NAME)(io::Error::other(e)))?;
-    // The report (index.html) is written here: after the tables and figures it
-    // shows, before the checksums that list it.
+    // The report (index.html): after the tables and figures it shows, before the
+    // checksums that list it.
+    if provenance.shard.is_none() {
+        crate::report::write(&dir, &manifest).map_err(RunError::write("index.html"))?;
+    }
     manifest::write(&dir, manifest).map_err(RunError::write(manifest::NAME))?;
     let out = folder.commit()?;
     Ok(Summary { out, failures })

@@ -1,5 +1,5 @@
 //! A branch cut at its located special points into segments, each with one
-//! stability (MODEL.md section 5): the number of unstable directions (eigenvalues
+//! stability (docs/model.md section 5): the number of unstable directions (eigenvalues
 //! with non-negative real part, multipliers outside the unit circle) changes
 //! only at a located special point, so it is constant on a segment.
 //!

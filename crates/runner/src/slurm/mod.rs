@@ -62,9 +62,6 @@ pub enum SlurmError {
     /// The job file is bad.
     #[error("{0}")]
     Job(#[from] JobError),
-    /// The job is well-formed but cannot run (the runner's preflight).
-    #[error("{file}: {why}")]
-    Preflight { file: PathBuf, why: String },
     /// More shards than tasks: some array task would have nothing to do.
     #[error(
         "--shards {shards}: the job {file} has {tasks} task(s); choose at most {tasks} shard(s)"
@@ -99,7 +96,6 @@ impl SlurmError {
     fn exit_code(&self) -> u8 {
         match self {
             Self::Job(_)
-            | Self::Preflight { .. }
             | Self::TooManyShards { .. }
             | Self::Path { .. } => 2,
             Self::Executable(_) | Self::Write { .. } | Self::NoSbatch(_) | Self::Sbatch { .. } => 1,
@@ -121,10 +117,6 @@ pub fn main(args: SlurmArgs) -> ExitCode {
 fn slurm(args: SlurmArgs) -> Result<(), SlurmError> {
     let job = job::load(&args.job)?;
     let tasks = tasks::tasks(&job);
-    tasks::preflight(&job, &tasks).map_err(|why| SlurmError::Preflight {
-        file: args.job.clone(),
-        why,
-    })?;
     if usize::from(args.shards) > tasks.len() {
         return Err(SlurmError::TooManyShards {
             file: args.job,
