@@ -24,8 +24,9 @@ use sha2::{Digest, Sha256};
 
 use common::scratch;
 
-/// Cases run by default (CI); `RUNNER_PROPTEST_CASES=1000` or more on demand.
-const DEFAULT_CASES: u32 = 200;
+/// Cases run by default (CI: 54 s measured on 2 cores at load 11); more on
+/// demand by `RUNNER_PROPTEST_CASES`.
+const DEFAULT_CASES: u32 = 1000;
 /// A run longer than this has run without bound (the jobs are tiny).
 const RUN_LIMIT: Duration = Duration::from_secs(120);
 
