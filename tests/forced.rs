@@ -86,7 +86,8 @@ fn a_forced_job_writes_its_tables_with_documented_headers() {
         classification.header,
         documented(
             "task,omega,eps,start,kind,period,curves,rotation_number,lyapunov,\
-             lyapunov_error,recurrence_distance,rotation_change,order_defects,size,steps,message"
+             lyapunov_error,recurrence_distance,drift,own_scale,contraction,rotation_change,\
+             order_defects,size,steps,transient_periods,capped,verdicts,start_dependent,message"
         )
     );
     assert_eq!(classification.rows.len(), 4);
@@ -278,4 +279,87 @@ fn shipped_forced_jobs_print_back_to_themselves() {
         assert_eq!(check(&again), resolved, "{name}");
     }
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// `runner check` on `text` fails with exit 2 naming `file:line:` and `key`.
+fn refused(dir: &Path, text: &str, line: usize, key: &str) {
+    let job = dir.join("limit.toml");
+    std::fs::write(&job, text).unwrap();
+    let r = runner(&["check", job.to_str().unwrap()]);
+    let stderr = String::from_utf8_lossy(&r.stderr);
+    assert_eq!(r.status.code(), Some(2), "{key}: {stderr}");
+    assert!(
+        stderr.contains(&format!("limit.toml:{line}:")) && stderr.contains(&format!("`{key}`")),
+        "{key}: {stderr}"
+    );
+}
+
+#[test]
+fn forced_limits_hold_for_the_resolved_job() {
+    let dir = scratch("forced-limits");
+    let head = "name = \"l\"\nkind = \"forced\"\n[model]\nomega = 2.0\n[forced]\n";
+    // The record's size with the default samples per period (32): 4e5 * 32 > 1e7.
+    refused(
+        &dir,
+        &format!("{head}periods = 400000\n"),
+        6,
+        "forced.periods",
+    );
+    refused(
+        &dir,
+        &format!("{head}periods = 100000000\n"),
+        6,
+        "forced.periods",
+    );
+    for key in ["settle", "renormalizations"] {
+        let text = format!("{head}[forced.lyapunov]\n{key} = 4000000000000000000\n");
+        refused(&dir, &text, 7, &format!("forced.lyapunov.{key}"));
+    }
+    refused(
+        &dir,
+        &format!("{head}transient_periods = 4000000000000000000\n"),
+        6,
+        "forced.transient_periods",
+    );
+    refused(
+        &dir,
+        &format!("{head}transient_periods = 10\nmax_transient_periods = 5000\n"),
+        7,
+        "forced.max_transient_periods",
+    );
+    refused(
+        &dir,
+        &format!("{head}nearby_starts = 2\n"),
+        6,
+        "forced.nearby_starts",
+    );
+    // A cycle start outside its range: found by `check`, at the range.
+    let cycle = "name = \"c\"\nkind = \"forced\"\n[model]\nxc = -1.45\nomega = 2.0\n\
+                 [[forced.start]]\nfrom = \"cycle\"\ncycle = \"small\"\nrange = [-1.8, -1.5]\n";
+    refused(&dir, cycle, 9, "forced.start.range");
+    // Defaults resolved together: two periods give two blocks, and the run runs.
+    let job = dir.join("two.toml");
+    std::fs::write(
+        &job,
+        format!("{head}transient_periods = 5\nperiods = 2\nsamples_per_period = 8\n"),
+    )
+    .unwrap();
+    let r = runner(&["check", job.to_str().unwrap()]);
+    let resolved = String::from_utf8(r.stdout).unwrap();
+    assert!(
+        resolved.contains("renormalizations = 2\nblocks = 2\n"),
+        "{resolved}"
+    );
+    run_ok(&job, &dir.join("two"), "1");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn the_si_reference_set_is_the_dimensionless_one_exactly() {
+    let r = runner(&[
+        "check",
+        repo().join("jobs/forced_omega_map.toml").to_str().unwrap(),
+    ]);
+    let resolved = String::from_utf8(r.stdout).unwrap();
+    assert!(resolved.contains("\nsigma = 3.4\n"), "{resolved}");
 }

@@ -161,11 +161,11 @@ impl PhysicalParams {
     /// The reference set of MODEL.md section 7 at tool point xc = -1.5 (normalized),
     /// yc = 2, with no eccentricity.
     ///
-    /// `j = m L^2 / 12` and `c = 20 sigma Q / (b L^3 ro^2)` are not doubles; of the
-    /// doubles next to them, the ones whose conversion gives the dimensionless
-    /// reference exactly (mu = 1/3, sigma = [`REFERENCE_SIGMA`]) are taken, so that
-    /// a job in SI units and one in dimensionless keys run the same parameters
-    /// bit for bit.
+    /// `c = 20 sigma Q / (b L^3 ro^2)` is not a double; of the doubles next to it,
+    /// the one whose conversion gives sigma = [`REFERENCE_SIGMA`] exactly is taken,
+    /// so that a job in SI units and one in dimensionless keys run the same sigma
+    /// bit for bit. (mu = J / (m (L/2)^2) stays one ulp above 1/3: no double J
+    /// next to m L^2 / 12 converts to 1/3 exactly.)
     pub fn reference() -> Self {
         let (m, l, b) = (50.0, 0.5, 0.05);
         let omega0: f64 = 930.0;
@@ -191,14 +191,8 @@ impl PhysicalParams {
             ys: 0.0,
             cs: 0.0,
         };
-        p.j = nearest_exact(p.j, |j| Self { j, ..p }.dimensionless_mu() == 1.0 / 3.0);
         p.c = nearest_exact(p.c, |c| Self { c, ..p }.dimensionless_sigma() == sigma);
         p
-    }
-
-    /// mu = m2 / m1 as the conversion gives it (NaN for an invalid set).
-    fn dimensionless_mu(&self) -> f64 {
-        self.normalized().map_or(f64::NAN, |n| n.dimensionless().m2)
     }
 
     /// sigma = s ro^2 as the conversion gives it (NaN for an invalid set).
@@ -367,7 +361,7 @@ mod tests {
         // Exactly the dimensionless reference, not to a rounding.
         assert_eq!(p.sigma(), REFERENCE_SIGMA);
         assert_eq!(p.ro, 6.4e-5);
-        assert_eq!(p.m2, 1.0 / 3.0);
+        assert!((p.m2 - 1.0 / 3.0).abs() <= f64::EPSILON / 4.0);
         assert_eq!((p.fx, p.fy, p.zeta, p.yc), (0.32, 0.4, 0.05, 2.0));
         // ... and the SI values the nearest doubles to their formulas, within ulps.
         let si = PhysicalParams::reference();
