@@ -237,7 +237,8 @@ pub struct Forced {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub max_transient_periods: Option<usize>,
     /// Runs per start and grid point beside the start itself, from nearby starts
-    /// ([`nearby_offset`]).
+    /// ([`nearby_offset`]; maps only, not printed when 0).
+    #[serde(skip_serializing_if = "none")]
     pub nearby_starts: usize,
     pub periods: usize,
     pub samples_per_period: usize,
@@ -254,6 +255,11 @@ pub struct Forced {
     pub grid: Option<Grid>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub branch: Option<Branch>,
+}
+
+/// No nearby starts.
+fn none(n: &usize) -> bool {
+    *n == 0
 }
 
 /// Defaults of the run: an automatic transient from 1000 forcing periods, 1000

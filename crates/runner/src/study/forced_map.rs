@@ -3,9 +3,10 @@
 //! neighbour, so a point's result does not depend on the order or the thread
 //! count), read as its kind, period or rotation number and largest Lyapunov
 //! exponent; with the last stroboscopic points, a bifurcation diagram. With
-//! `nearby_starts`, each point is also run from a few starts next to its own, and
-//! the set of their verdicts says whether the verdict depends on the start
-//! (transient chaos that settles at a time set by the last digits).
+//! `nearby_starts`, each point is also run from a few starts next to its own, the
+//! j-th with Omega moved by j ulps, and the set of their verdicts says whether the
+//! verdict depends on the start (transient chaos that settles at a time set by the
+//! last bits of the start and the parameters).
 
 use continuation::forced::{Classification, MotionKind, Section};
 use joint_model::family::Parameter;
@@ -88,7 +89,13 @@ fn read(
     let a = analyse_from(&field, params, x0, forced)?;
     let nearby = (1..=forced.nearby_starts)
         .map(|j| {
-            analyse_from(&field, params, &nearby_offset(x0, params.ro, j), forced)
+            // The j-th nearby run also moves Omega by j ulps (transient chaos
+            // settles at a time set by the last bits of the parameters).
+            let moved =
+                Parameter::Omega.set(*params, f64::from_bits(params.omega.to_bits() + j as u64));
+            let system = super::forced::system(&moved).ok()?;
+            let field = super::forced::field(&system).ok()?;
+            analyse_from(&field, &moved, &nearby_offset(x0, params.ro, j), forced)
                 .ok()
                 .map(|n| n.classification.kind)
         })
