@@ -1,18 +1,68 @@
 //! Pseudo-arclength continuation of the zero set of `R(x, lambda) = 0`,
 //! `R: R^(n+1) -> R^n`: tangent predictor, bordered Newton corrector, step-size
 //! adaptation from the Newton iteration count and the angle between successive
-//! tangents, step rejection and retry. Models and event detection live elsewhere;
-//! this module only walks the curve.
+//! tangents, step rejection and retry. Models, stop conditions and events live in
+//! [`crate::driver`]; this module only walks the curve.
 
 use faer::{Mat, MatMut};
 use thiserror::Error;
 
-use crate::linear::DenseLu;
+use crate::family::FamilyError;
+use crate::floquet::HillError;
+use crate::integrate::IntegrateError;
+use crate::linear::{DenseLu, Singular};
 
-/// A residual could not be evaluated (the model failed at these unknowns).
+/// A residual, or the evaluation of a point (its eigenvalues or multipliers),
+/// could not be computed at these unknowns.
 #[derive(Debug, Clone, PartialEq, Error)]
-#[error("{0}")]
-pub struct ProblemError(pub String);
+pub enum ProblemError {
+    /// The model has no system at this parameter.
+    #[error(transparent)]
+    Family(#[from] FamilyError),
+    /// The mass matrix cannot be inverted (no first-order form).
+    #[error("singular mass matrix")]
+    SingularMass,
+    /// The eigenvalue solver did not converge.
+    #[error("the eigenvalue solver did not converge")]
+    Eigen,
+    /// The monodromy integration failed.
+    #[error(transparent)]
+    Integrate(#[from] IntegrateError),
+    /// Hill's eigenproblem failed.
+    #[error(transparent)]
+    Hill(#[from] HillError),
+}
+
+/// Why a corrector (or the tangent after it) failed at one step.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum StepFailure {
+    /// The problem could not be evaluated.
+    #[error(transparent)]
+    Problem(#[from] ProblemError),
+    /// The bordered Jacobian is singular.
+    #[error(transparent)]
+    Singular(#[from] Singular),
+    /// The Newton correction grew or became non-finite.
+    #[error("Newton diverged (correction {correction:e})")]
+    Diverged {
+        /// The size (max-norm) of the last correction.
+        correction: f64,
+    },
+    /// Newton used its iterations without reaching the tolerance.
+    #[error("Newton did not converge in {iterations} iterations (last correction {correction:e})")]
+    NotConverged {
+        /// The iteration budget.
+        iterations: usize,
+        /// The size of the last correction.
+        correction: f64,
+    },
+    /// The tangent turned by more than the largest angle allowed.
+    #[error("tangent turned by {angle:.3} rad")]
+    Turned {
+        /// The angle [rad].
+        angle: f64,
+    },
+}
 
 /// A nonlinear system `R(x, lambda) = 0` with `n` equations in `n` unknowns `x`
 /// plus the parameter `lambda`.
@@ -74,13 +124,35 @@ pub enum TrackError {
     /// The corrector failed even at the smallest step.
     #[error("step size fell below {min_step:e} at lambda = {lambda}: {reason}")]
     StepTooSmall {
+        /// The parameter of the last accepted point.
         lambda: f64,
+        /// The smallest step allowed.
         min_step: f64,
-        reason: String,
+        /// Why the last try failed.
+        reason: StepFailure,
     },
-    /// The starting point did not converge.
+    /// The starting point did not converge (or could not be evaluated).
     #[error("no solution near the starting point at lambda = {lambda}: {reason}")]
-    Start { lambda: f64, reason: String },
+    Start {
+        /// The parameter of the guess.
+        lambda: f64,
+        /// Why.
+        reason: StartFailure,
+    },
+}
+
+/// Why a branch could not start.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum StartFailure {
+    /// The corrector failed at the guess.
+    #[error(transparent)]
+    Corrector(#[from] StepFailure),
+    /// The guess does not fit the discretization.
+    #[error(transparent)]
+    Layout(#[from] crate::periodic::LayoutMismatch),
+    /// The corrected start could not be evaluated, or the model has no system there.
+    #[error(transparent)]
+    Problem(#[from] ProblemError),
 }
 
 /// A point of the branch with its unit tangent.
@@ -153,13 +225,13 @@ impl<P: Problem> Tracker<P> {
             .correct(&mut y, &hint)
             .map_err(|reason| TrackError::Start {
                 lambda: lambda0,
-                reason,
+                reason: reason.into(),
             })?;
         let tangent = tracker
             .tangent(&y, &hint)
             .map_err(|reason| TrackError::Start {
                 lambda: lambda0,
-                reason,
+                reason: reason.into(),
             })?;
         tracker.current = Point {
             x: y[..n].to_vec(),
@@ -174,6 +246,11 @@ impl<P: Problem> Tracker<P> {
     /// The last accepted point.
     pub fn current(&self) -> &Point {
         &self.current
+    }
+
+    /// The problem being tracked, and the last accepted point.
+    pub fn problem_and_current(&mut self) -> (&mut P, &Point) {
+        (&mut self.problem, &self.current)
     }
 
     /// The problem being tracked.
@@ -192,7 +269,7 @@ impl<P: Problem> Tracker<P> {
                     let cos = dot(&point.tangent, &self.current.tangent).clamp(-1.0, 1.0);
                     let angle = cos.acos();
                     if angle > self.settings.max_angle && h > self.settings.min_step {
-                        self.shrink(format!("tangent turned by {angle:.3} rad"))?;
+                        self.shrink(StepFailure::Turned { angle })?;
                         continue;
                     }
                     let s = &self.settings;
@@ -212,7 +289,7 @@ impl<P: Problem> Tracker<P> {
         }
     }
 
-    fn shrink(&mut self, reason: String) -> Result<(), TrackError> {
+    fn shrink(&mut self, reason: StepFailure) -> Result<(), TrackError> {
         self.step *= 0.5;
         if self.step < self.settings.min_step {
             return Err(TrackError::StepTooSmall {
@@ -227,7 +304,7 @@ impl<P: Problem> Tracker<P> {
     /// The point at arclength `h` from `base` along its tangent, corrected, with its
     /// tangent; the tracker's current point is unchanged (used to locate events
     /// between two accepted points).
-    pub fn probe_from(&mut self, base: &Point, h: f64) -> Result<Point, String> {
+    pub fn probe_from(&mut self, base: &Point, h: f64) -> Result<Point, StepFailure> {
         let n = base.x.len();
         let t = base.tangent.clone();
         let mut y: Vec<f64> = base
@@ -250,11 +327,10 @@ impl<P: Problem> Tracker<P> {
 
     /// Fills the bordered matrix `[[J_x, J_lambda], [t^T]]` at `y` and factors it;
     /// leaves `R(y)` in `self.r`.
-    fn factor_bordered(&mut self, y: &[f64], t: &[f64]) -> Result<(), String> {
+    fn factor_bordered(&mut self, y: &[f64], t: &[f64]) -> Result<(), StepFailure> {
         let n = self.r.len();
         self.problem
-            .linearize(&y[..n], y[n], &mut self.r, self.jx.as_mut(), &mut self.jl)
-            .map_err(|e| e.0)?;
+            .linearize(&y[..n], y[n], &mut self.r, self.jx.as_mut(), &mut self.jl)?;
         let mut a = self.lu.matrix();
         for i in 0..n {
             for j in 0..n {
@@ -265,11 +341,11 @@ impl<P: Problem> Tracker<P> {
         for (j, &tj) in t.iter().enumerate() {
             a[(n, j)] = tj;
         }
-        self.lu.factor().map_err(|e| e.to_string())
+        Ok(self.lu.factor()?)
     }
 
     /// Newton on `R(y) = 0`, `t . (y - y_pred) = 0` from `y = y_pred`.
-    fn correct(&mut self, y: &mut [f64], t: &[f64]) -> Result<usize, String> {
+    fn correct(&mut self, y: &mut [f64], t: &[f64]) -> Result<usize, StepFailure> {
         let n = self.r.len();
         let predicted = y.to_vec();
         let mut last = f64::INFINITY;
@@ -282,7 +358,7 @@ impl<P: Problem> Tracker<P> {
             self.lu.solve_in_place(&mut self.rhs);
             let size = self.rhs.iter().fold(0.0_f64, |a, d| a.max(d.abs()));
             if !size.is_finite() || (it > 2 && size > 2.0 * last) {
-                return Err(format!("Newton diverged (correction {size:e})"));
+                return Err(StepFailure::Diverged { correction: size });
             }
             for (yj, dj) in y.iter_mut().zip(&self.rhs) {
                 *yj += dj;
@@ -292,14 +368,14 @@ impl<P: Problem> Tracker<P> {
                 return Ok(it);
             }
         }
-        Err(format!(
-            "Newton did not converge in {} iterations (last correction {last:e})",
-            self.settings.max_iterations
-        ))
+        Err(StepFailure::NotConverged {
+            iterations: self.settings.max_iterations,
+            correction: last,
+        })
     }
 
     /// The unit tangent at `y`, oriented so that its product with `t` is positive.
-    fn tangent(&mut self, y: &[f64], t: &[f64]) -> Result<Vec<f64>, String> {
+    fn tangent(&mut self, y: &[f64], t: &[f64]) -> Result<Vec<f64>, StepFailure> {
         let n = self.r.len();
         self.factor_bordered(y, t)?;
         self.rhs.fill(0.0);

@@ -6,9 +6,12 @@
 use faer::MatMut;
 use nalgebra::{Complex, DMatrix, DVector};
 
-use crate::arclength::{Point, Problem, ProblemError, Settings, TrackError, Tracker};
+use crate::arclength::{Point, Problem, ProblemError, Settings, TrackError};
+pub use crate::driver::BranchEnd;
+use crate::driver::{
+    follow, Branch, Candidate, Event, Fold, Limits, LocateError, Observer, Start, Step,
+};
 use crate::family::SystemFamily;
-use crate::locate::{bisect, Probe};
 use crate::polynomial::PolynomialSystem;
 use crate::vector_field::VectorField;
 
@@ -70,20 +73,6 @@ pub struct FoldPoint {
     pub x: Vec<f64>,
 }
 
-/// How a branch ended.
-#[derive(Debug, Clone, PartialEq)]
-pub enum BranchEnd {
-    /// The parameter left its range.
-    ParameterRange { lambda: f64 },
-    /// The point budget was used.
-    MaxPoints,
-    /// A periodic branch shrank to zero amplitude: it returned to an equilibrium
-    /// (a Hopf point).
-    ReturnedToEquilibrium { lambda: f64 },
-    /// The corrector failed.
-    Failed { lambda: f64, reason: String },
-}
-
 /// An equilibrium branch with its special points.
 #[derive(Debug, Clone, PartialEq)]
 pub struct EquilibriumBranch {
@@ -109,9 +98,7 @@ struct StaticProblem<'a, F: SystemFamily + ?Sized> {
 
 impl<F: SystemFamily + ?Sized> StaticProblem<'_, F> {
     fn system(&self, lambda: f64) -> Result<PolynomialSystem, ProblemError> {
-        self.family
-            .system(lambda)
-            .map_err(|e| ProblemError(e.to_string()))
+        Ok(self.family.system(lambda)?)
     }
 
     /// The scaled residual of `sys` at the scaled unknowns `x` (leaves `u = scale x`).
@@ -177,12 +164,8 @@ fn state_jacobian<F: SystemFamily + ?Sized>(
     lambda: f64,
     x: &[f64],
 ) -> Result<DMatrix<f64>, ProblemError> {
-    let sys = family
-        .system(lambda)
-        .map_err(|e| ProblemError(e.to_string()))?;
-    let field = sys
-        .first_order()
-        .ok_or_else(|| ProblemError("singular mass matrix".into()))?;
+    let sys = family.system(lambda)?;
+    let field = sys.first_order().ok_or(ProblemError::SingularMass)?;
     let n = field.dim();
     let mut state = vec![0.0; n];
     state[..x.len()].copy_from_slice(x);
@@ -232,25 +215,101 @@ fn critical_eigenvector(a: &DMatrix<f64>, omega: f64) -> Vec<Complex<f64>> {
     v.iter().map(|c| c * phase).collect()
 }
 
-/// The point from a tracker point: physical coordinates and eigenvalues.
-fn evaluate<F: SystemFamily + ?Sized>(
-    family: &F,
-    p: &Point,
+/// An equilibrium with the first-order Jacobian its eigenvalues are of.
+struct Evaluated {
+    point: EquilibriumPoint,
+    jacobian: DMatrix<f64>,
+}
+
+/// What is found on an equilibrium branch.
+enum Found {
+    Hopf(HopfPoint),
+    Fold(FoldPoint),
+}
+
+/// Equilibria of `family` on the driver: each point evaluated to its eigenvalues.
+struct Equilibria<'a, F: SystemFamily + ?Sized> {
+    family: &'a F,
     scale: f64,
-) -> Result<(EquilibriumPoint, DMatrix<f64>), ProblemError> {
-    let x: Vec<f64> = p.x.iter().map(|v| v * scale).collect();
-    let a = state_jacobian(family, p.lambda, &x)?;
-    let eigenvalues = sorted_eigenvalues(&a);
-    let stable = eigenvalues.iter().all(|l| l.re < 0.0);
-    Ok((
-        EquilibriumPoint {
-            lambda: p.lambda,
-            x,
-            eigenvalues,
-            stable,
-        },
-        a,
-    ))
+}
+
+impl<'a, F: SystemFamily + ?Sized> Branch for Equilibria<'a, F> {
+    type Problem = StaticProblem<'a, F>;
+    type Value = Evaluated;
+    type Found = Found;
+
+    /// Physical coordinates and the eigenvalues of the first-order Jacobian.
+    fn evaluate(&mut self, _: &mut Self::Problem, p: &Point) -> Result<Evaluated, ProblemError> {
+        let x: Vec<f64> = p.x.iter().map(|v| v * self.scale).collect();
+        let jacobian = state_jacobian(self.family, p.lambda, &x)?;
+        let eigenvalues = sorted_eigenvalues(&jacobian);
+        let stable = eigenvalues.iter().all(|l| l.re < 0.0);
+        Ok(Evaluated {
+            point: EquilibriumPoint {
+                lambda: p.lambda,
+                x,
+                eigenvalues,
+                stable,
+            },
+            jacobian,
+        })
+    }
+}
+
+/// The Hopf point: a complex pair crosses the imaginary axis, [`hopf_test`]
+/// changes sign.
+struct Hopf;
+
+impl<F: SystemFamily + ?Sized> Event<Equilibria<'_, F>> for Hopf {
+    fn detect(&self, step: &Step<'_, Evaluated>) -> Option<f64> {
+        let before = hopf_test(&step.before_value.point.eigenvalues);
+        let after = hopf_test(&step.after_value.point.eigenvalues);
+        let crossed = before.is_finite() && after.is_finite() && (before > 0.0) != (after > 0.0);
+        crossed.then_some(before)
+    }
+
+    fn test(&self, at: &mut Candidate<'_, Equilibria<'_, F>>) -> Result<f64, LocateError> {
+        Ok(hopf_test(&at.value()?.point.eigenvalues))
+    }
+
+    fn record(
+        &self,
+        at: &mut Candidate<'_, Equilibria<'_, F>>,
+        _: f64,
+        step: &Step<'_, Evaluated>,
+    ) -> Result<Found, LocateError> {
+        let located = at.value()?;
+        let point = &located.point;
+        let pair = point
+            .eigenvalues
+            .iter()
+            .copied()
+            .filter(|l| l.im > 0.0)
+            .min_by(|x, y| x.re.abs().total_cmp(&y.re.abs()))
+            .ok_or(LocateError::Lost("a complex pair"))?;
+        let test_start = hopf_test(&step.before_value.point.eigenvalues);
+        Ok(Found::Hopf(HopfPoint {
+            lambda: point.lambda,
+            omega: pair.im,
+            real_part: pair.re,
+            eigenvector: critical_eigenvector(&located.jacobian, pair.im),
+            destabilizing: (test_start < 0.0) == (step.before.dlambda() > 0.0),
+            x: point.x.clone(),
+        }))
+    }
+}
+
+/// A fold of equilibria, recorded without eigenvalues.
+fn record_fold<F: SystemFamily + ?Sized>(
+    at: &mut Candidate<'_, Equilibria<'_, F>>,
+    _: f64,
+    _: &Step<'_, Evaluated>,
+) -> Result<Found, LocateError> {
+    let p = at.point();
+    Ok(Found::Fold(FoldPoint {
+        lambda: p.lambda,
+        x: p.x.iter().map(|v| v * at.branch().scale).collect(),
+    }))
 }
 
 /// Follows the equilibria of `family` from the guess `x0` at `lambda0` in the
@@ -261,6 +320,18 @@ pub fn equilibrium_branch<F: SystemFamily + ?Sized>(
     lambda0: f64,
     forward: bool,
     settings: &EquilibriumSettings,
+) -> Result<EquilibriumBranch, TrackError> {
+    observed_equilibrium_branch(family, x0, lambda0, forward, settings, &mut ())
+}
+
+/// [`equilibrium_branch`], telling `observer` of every point.
+pub fn observed_equilibrium_branch<F: SystemFamily + ?Sized>(
+    family: &F,
+    x0: &[f64],
+    lambda0: f64,
+    forward: bool,
+    settings: &EquilibriumSettings,
+    observer: &mut dyn Observer,
 ) -> Result<EquilibriumBranch, TrackError> {
     let n = x0.len();
     let problem = StaticProblem {
@@ -274,119 +345,47 @@ pub fn equilibrium_branch<F: SystemFamily + ?Sized>(
     let mut direction = vec![0.0; n + 1];
     direction[n] = if forward { 1.0 } else { -1.0 };
     let guess: Vec<f64> = x0.iter().map(|v| v / settings.scale).collect();
-    let mut tracker = Tracker::start(problem, settings.arclength, &guess, lambda0, &direction)?;
-    let fail = |lambda: f64, e: ProblemError| BranchEnd::Failed {
-        lambda,
-        reason: e.0,
+    let mut branch = Equilibria {
+        family,
+        scale: settings.scale,
     };
-    let mut branch = EquilibriumBranch {
-        points: Vec::new(),
-        hopf: Vec::new(),
-        folds: Vec::new(),
-        end: BranchEnd::MaxPoints,
-    };
-    let (first, _) =
-        evaluate(family, tracker.current(), settings.scale).map_err(|e| TrackError::Start {
+    let fold = Fold(record_fold);
+    let run = follow(
+        &mut branch,
+        problem,
+        Start {
+            x: &guess,
             lambda: lambda0,
-            reason: e.0,
-        })?;
-    branch.points.push(first);
-    while branch.points.len() < settings.max_points {
-        let previous = tracker.current().clone();
-        let current = match tracker.step() {
-            Ok(p) => p.clone(),
-            Err(e) => {
-                branch.end = BranchEnd::Failed {
-                    lambda: previous.lambda,
-                    reason: e.to_string(),
-                };
-                return Ok(branch);
-            }
-        };
-        let point = match evaluate(family, &current, settings.scale) {
-            Ok((p, _)) => p,
-            Err(e) => {
-                branch.end = fail(current.lambda, e);
-                return Ok(branch);
-            }
-        };
-        let last = branch.points.last().expect("the first point is pushed");
-        let (before, after) = (hopf_test(&last.eigenvalues), hopf_test(&point.eigenvalues));
-        if before.is_finite() && after.is_finite() && (before > 0.0) != (after > 0.0) {
-            if let Ok(h) = locate_hopf(&mut tracker, &previous, current.step, before, settings) {
-                branch.hopf.push(h);
-            }
-        }
-        if previous.dlambda() * current.dlambda() < 0.0 {
-            if let Ok(f) = locate_fold(&mut tracker, &previous, current.step, settings) {
-                branch.folds.push(f);
-            }
-        }
-        let outside = point.lambda < settings.lambda_min || point.lambda > settings.lambda_max;
-        branch.points.push(point);
-        if outside {
-            branch.end = BranchEnd::ParameterRange {
-                lambda: current.lambda,
-            };
-            break;
+            direction: &direction,
+        },
+        settings.arclength,
+        &settings.limits(),
+        &[&Hopf, &fold],
+        observer,
+    )?;
+    let (mut hopf, mut folds) = (Vec::new(), Vec::new());
+    for found in run.found {
+        match found {
+            Found::Hopf(h) => hopf.push(h),
+            Found::Fold(f) => folds.push(f),
         }
     }
-    Ok(branch)
-}
-
-fn locate_hopf<F: SystemFamily + ?Sized>(
-    tracker: &mut Tracker<StaticProblem<'_, F>>,
-    base: &Point,
-    h_end: f64,
-    test_start: f64,
-    settings: &EquilibriumSettings,
-) -> Result<HopfPoint, ProblemError> {
-    let family = tracker.problem_mut().family;
-    let scale = settings.scale;
-    let located = bisect(test_start, h_end, settings.lambda_tolerance, |h| {
-        let p = tracker.probe_from(base, h).map_err(ProblemError)?;
-        let (point, a) = evaluate(family, &p, scale)?;
-        Ok::<_, ProblemError>(Probe {
-            test: hopf_test(&point.eigenvalues),
-            lambda: p.lambda,
-            data: (point, a),
-        })
-    })?;
-    let (point, a) = located.data;
-    let pair = point
-        .eigenvalues
-        .iter()
-        .copied()
-        .filter(|l| l.im > 0.0)
-        .min_by(|x, y| x.re.abs().total_cmp(&y.re.abs()))
-        .ok_or_else(|| ProblemError("no complex pair at the located Hopf point".into()))?;
-    Ok(HopfPoint {
-        lambda: point.lambda,
-        omega: pair.im,
-        real_part: pair.re,
-        eigenvector: critical_eigenvector(&a, pair.im),
-        destabilizing: (test_start < 0.0) == (base.dlambda() > 0.0),
-        x: point.x,
+    Ok(EquilibriumBranch {
+        points: run.points.into_iter().map(|e| e.point).collect(),
+        hopf,
+        folds,
+        end: run.end,
     })
 }
 
-fn locate_fold<F: SystemFamily + ?Sized>(
-    tracker: &mut Tracker<StaticProblem<'_, F>>,
-    base: &Point,
-    h_end: f64,
-    settings: &EquilibriumSettings,
-) -> Result<FoldPoint, ProblemError> {
-    let scale = settings.scale;
-    let p = bisect(base.dlambda(), h_end, settings.lambda_tolerance, |h| {
-        let p = tracker.probe_from(base, h).map_err(ProblemError)?;
-        Ok::<_, ProblemError>(Probe {
-            test: p.dlambda(),
-            lambda: p.lambda,
-            data: p,
-        })
-    })?;
-    Ok(FoldPoint {
-        lambda: p.lambda,
-        x: p.data.x.iter().map(|v| v * scale).collect(),
-    })
+impl EquilibriumSettings {
+    /// The driver's stop conditions.
+    fn limits(&self) -> Limits {
+        Limits {
+            lambda_min: self.lambda_min,
+            lambda_max: self.lambda_max,
+            max_points: self.max_points,
+            lambda_tolerance: self.lambda_tolerance,
+        }
+    }
 }

@@ -8,6 +8,7 @@
 
 pub mod arclength;
 pub mod convergence;
+pub mod driver;
 pub mod equilibrium;
 pub mod family;
 pub mod floquet;

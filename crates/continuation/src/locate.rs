@@ -1,5 +1,36 @@
 //! Locating a special point between two accepted branch points: bisection in the
-//! arclength step on a scalar test function that changes sign there.
+//! arclength step on a scalar test function that changes sign there. Every event
+//! of every branch is located by [`locate`], through this one bisection.
+
+use crate::arclength::Tracker;
+use crate::driver::{Branch, Candidate, Event, Limits, LocateError, Step};
+
+/// Locates `event` within `step` (detected there with the test `test_start` at
+/// its start) by bisection on the arclength from `step.before`, and records it.
+pub(crate) fn locate<B: Branch>(
+    tracker: &mut Tracker<B::Problem>,
+    branch: &mut B,
+    event: &dyn Event<B>,
+    step: &Step<'_, B::Value>,
+    test_start: f64,
+    limits: &Limits,
+) -> Result<B::Found, LocateError> {
+    let base = step.before;
+    let located = bisect(test_start, step.after.step, limits.lambda_tolerance, |h| {
+        let point = tracker.probe_from(base, h)?;
+        let lambda = point.lambda;
+        let mut at = Candidate::new(point, None, branch, tracker.problem_mut());
+        let test = event.test(&mut at)?;
+        Ok::<_, LocateError>(Probe {
+            test,
+            lambda,
+            data: at.into_parts(),
+        })
+    })?;
+    let (point, value) = located.data;
+    let mut at = Candidate::new(point, value, branch, tracker.problem_mut());
+    event.record(&mut at, located.test, step)
+}
 
 /// The outcome of evaluating a test function at step `h` from the base point.
 pub struct Probe<T> {

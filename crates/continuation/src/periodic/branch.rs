@@ -5,14 +5,15 @@
 use faer::Mat;
 use nalgebra::Complex;
 
+use super::events::{events, Cycles};
 use super::problem::{Frequency, PeriodicProblem, PhaseCondition};
-use crate::arclength::{Point, ProblemError, Settings, TrackError, Tracker};
-use crate::equilibrium::{BranchEnd, HopfPoint};
+use crate::arclength::{Point, ProblemError, Settings, TrackError};
+use crate::driver::{self, BranchEnd, Limits, Observer, Start};
+use crate::equilibrium::HopfPoint;
 use crate::family::SystemFamily;
-use crate::floquet::{hill_multipliers, orbit_multipliers, Crossing, Multipliers};
+use crate::floquet::{hill_multipliers, orbit_multipliers, Multipliers};
 use crate::hb::{HarmonicBalance, Part};
 use crate::integrate::{Dopri5, Method};
-use crate::locate::{bisect, Probe};
 
 /// How Floquet multipliers are computed at each point.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -148,8 +149,7 @@ pub(crate) fn evaluate<F: SystemFamily + ?Sized>(
     let q = &p.x[..m];
     let values = match method {
         FloquetMethod::Monodromy(integrator) => {
-            orbit_multipliers(&sys, problem.hb(), q, omega, integrator)
-                .map_err(|e| ProblemError(e.to_string()))?
+            orbit_multipliers(&sys, problem.hb(), q, omega, integrator)?
         }
         FloquetMethod::Hill => {
             let mut r = vec![0.0; m];
@@ -158,8 +158,7 @@ pub(crate) fn evaluate<F: SystemFamily + ?Sized>(
             problem
                 .hb_mut()
                 .residual_and_jacobian(&sys, q, omega, &mut r, jq.as_mut(), &mut jw);
-            hill_multipliers(&sys, layout, jq.as_ref(), omega)
-                .map_err(|e| ProblemError(e.to_string()))?
+            hill_multipliers(&sys, layout, jq.as_ref(), omega)?
         }
     };
     let multipliers = match problem.frequency() {
@@ -183,23 +182,6 @@ pub(crate) fn evaluate<F: SystemFamily + ?Sized>(
     })
 }
 
-/// The signed amplitude whose sign flip or decay marks a return to the
-/// equilibrium: `a_11` (the first harmonic of the first coordinate).
-fn first_harmonic(hb: &HarmonicBalance, x: &[f64]) -> f64 {
-    x[hb.index(0, 1, Part::Cos)]
-}
-
-/// The amplitude of all harmonics `k >= 1` (scaled).
-fn harmonic_amplitude(hb: &HarmonicBalance, x: &[f64]) -> f64 {
-    let layout = hb.layout();
-    let b = layout.block();
-    (0..layout.dofs)
-        .flat_map(|i| (1..b).map(move |h| i * b + h))
-        .map(|k| x[k] * x[k])
-        .sum::<f64>()
-        .sqrt()
-}
-
 /// Starts a cycle branch at a Hopf point of `family` and follows it.
 ///
 /// The start is a trial Newton solve: the first harmonic of the critical
@@ -211,9 +193,19 @@ pub fn branch_from_hopf<F: SystemFamily + ?Sized>(
     hopf: &HopfPoint,
     settings: &PeriodicSettings,
 ) -> Result<PeriodicBranch, TrackError> {
+    observed_branch_from_hopf(family, hopf, settings, &mut ())
+}
+
+/// [`branch_from_hopf`], telling `observer` of every point.
+pub fn observed_branch_from_hopf<F: SystemFamily + ?Sized>(
+    family: &F,
+    hopf: &HopfPoint,
+    settings: &PeriodicSettings,
+    observer: &mut dyn Observer,
+) -> Result<PeriodicBranch, TrackError> {
     let sys = family.system(hopf.lambda).map_err(|e| TrackError::Start {
         lambda: hopf.lambda,
-        reason: e.to_string(),
+        reason: ProblemError::from(e).into(),
     })?;
     let dofs = sys.dofs();
     let hb = HarmonicBalance::new(dofs, settings.harmonics, sys.degree(), settings.scale);
@@ -236,241 +228,73 @@ pub fn branch_from_hopf<F: SystemFamily + ?Sized>(
         "trial Newton solve from the Hopf point at lambda = {:.10} (omega = {:.6}) with a11 = {a} x scale fixed",
         hopf.lambda, hopf.omega
     );
-    follow(
-        family,
+    let origin = Origin {
         hb,
         guess,
-        hopf.lambda,
-        &direction,
-        settings,
+        lambda: hopf.lambda,
+        direction,
         start,
-        true,
-    )
+        from_equilibrium: true,
+    };
+    follow(family, origin, settings, observer)
 }
 
-/// Follows a branch from a guess `(x, lambda)` corrected in the hyperplane normal
-/// to `direction` (length `dim + 1`).
-#[allow(clippy::too_many_arguments)]
+/// Where a branch starts, and whether it ends where it returns to an equilibrium.
+pub(crate) struct Origin {
+    /// The discretization.
+    pub hb: HarmonicBalance,
+    /// The scaled unknowns of the guess.
+    pub guess: Vec<f64>,
+    /// Its parameter.
+    pub lambda: f64,
+    /// The normal of the hyperplane it is corrected in (length `dim + 1`).
+    pub direction: Vec<f64>,
+    /// How it was started (for the record).
+    pub start: String,
+    /// Whether the branch came from an equilibrium and ends on returning to one.
+    pub from_equilibrium: bool,
+}
+
+/// Follows a branch from `origin` on the driver, with Floquet monitoring and the
+/// location of folds, branch points, period doublings and torus bifurcations.
 pub(crate) fn follow<F: SystemFamily + ?Sized>(
     family: &F,
-    hb: HarmonicBalance,
-    guess: Vec<f64>,
-    lambda: f64,
-    direction: &[f64],
+    origin: Origin,
     settings: &PeriodicSettings,
-    start: String,
-    from_equilibrium: bool,
+    observer: &mut dyn Observer,
 ) -> Result<PeriodicBranch, TrackError> {
-    let frequency = if guess.len() > hb.layout().len() {
+    let frequency = if origin.guess.len() > origin.hb.layout().len() {
         Frequency::Free(settings.phase)
     } else {
         Frequency::Forced
     };
-    let mut problem = PeriodicProblem::new(family, hb.clone(), frequency);
-    problem.set_reference(&guess);
-    let mut tracker = Tracker::start(problem, settings.arclength, &guess, lambda, direction)?;
-    let start_point = tracker.current().clone();
-    let first = evaluate(tracker.problem_mut(), &start_point, settings.floquet).map_err(|e| {
-        TrackError::Start {
-            lambda,
-            reason: e.0,
-        }
-    })?;
-    let mut branch = PeriodicBranch {
-        points: vec![first],
-        special: Vec::new(),
-        end: BranchEnd::MaxPoints,
-        start,
-    };
-    let start_amplitude = harmonic_amplitude(&hb, &tracker.current().x);
-    let mut grown = false;
-    while branch.points.len() < settings.max_points {
-        let previous = tracker.current().clone();
-        let current = match tracker.step() {
-            Ok(p) => p.clone(),
-            Err(e) => {
-                branch.end = BranchEnd::Failed {
-                    lambda: previous.lambda,
-                    reason: e.to_string(),
-                };
-                return Ok(branch);
-            }
-        };
-        tracker.problem_mut().set_reference(&current.x);
-        let evaluated = match evaluate(tracker.problem_mut(), &current, settings.floquet) {
-            Ok(e) => e,
-            Err(e) => {
-                branch.end = BranchEnd::Failed {
-                    lambda: current.lambda,
-                    reason: e.0,
-                };
-                return Ok(branch);
-            }
-        };
-        let index = branch.points.len() - 1;
-        let amplitude = harmonic_amplitude(&hb, &current.x);
-        grown |= amplitude > 4.0 * start_amplitude;
-        let flipped = first_harmonic(&hb, &previous.x) * first_harmonic(&hb, &current.x) < 0.0;
-        if from_equilibrium && grown && (amplitude < 0.5 * start_amplitude || flipped) {
-            // Back at an equilibrium: the step passed through (or next to) the
-            // Hopf point, where the branch meets its half-period-shifted copy; the
-            // turn there is no fold.
-            let end = return_point(&hb, &previous, &current);
-            branch.special.push(SpecialPoint {
-                kind: SpecialKind::ReturnToEquilibrium,
-                lambda: end.0,
-                omega: end.1,
-                multipliers: Vec::new(),
-                after_point: index,
-                test: 0.0,
-                point: None,
-            });
-            branch.end = BranchEnd::ReturnedToEquilibrium { lambda: end.0 };
-            return Ok(branch);
-        }
-        let before = branch.points[index].multipliers.clone();
-        detect(
-            &mut tracker,
-            &mut branch,
-            &previous,
-            &current,
-            &before,
-            &evaluated.multipliers,
-            settings,
-        );
-        let lambda = evaluated.lambda;
-        branch.points.push(evaluated);
-        if lambda < settings.lambda_min || lambda > settings.lambda_max {
-            branch.end = BranchEnd::ParameterRange { lambda };
-            return Ok(branch);
-        }
-    }
-    Ok(branch)
-}
-
-/// Where the branch meets the equilibrium, `(lambda, omega)`, extrapolated from
-/// two points near it: close to a Hopf point the parameter and the frequency are
-/// linear in the squared amplitude `A^2` (the Hopf normal form), whichever side
-/// of zero amplitude the points are on.
-fn return_point(hb: &HarmonicBalance, a: &Point, b: &Point) -> (f64, f64) {
-    let (sa, sb) = (
-        harmonic_amplitude(hb, &a.x).powi(2),
-        harmonic_amplitude(hb, &b.x).powi(2),
-    );
-    let t = if sa != sb { sa / (sa - sb) } else { 1.0 };
-    let m = hb.layout().len();
-    let extrapolate = |x: f64, y: f64| x + t * (y - x);
-    let omega = if a.x.len() > m {
-        extrapolate(a.x[m], b.x[m])
-    } else {
-        f64::NAN
-    };
-    (extrapolate(a.lambda, b.lambda), omega)
-}
-
-/// Compares two successive points and locates what lies between them.
-fn detect<F: SystemFamily + ?Sized>(
-    tracker: &mut Tracker<PeriodicProblem<'_, F>>,
-    branch: &mut PeriodicBranch,
-    previous: &Point,
-    current: &Point,
-    before: &Multipliers,
-    after: &Multipliers,
-    settings: &PeriodicSettings,
-) {
-    let index = branch.points.len() - 1;
-    let (sb, sa) = (before.signature(), after.signature());
-    let folded = previous.dlambda() * current.dlambda() < 0.0;
-    if folded {
-        if let Ok(p) = locate(tracker, previous, current.step, settings, None) {
-            branch.special.push(special(SpecialKind::Fold, p, index));
-        }
-    }
-    let crossings = [
-        (
-            sb.real_above_one != sa.real_above_one && !folded,
-            Crossing::PlusOne,
-            SpecialKind::BranchPoint,
-        ),
-        (
-            sb.real_below_minus_one != sa.real_below_minus_one,
-            Crossing::MinusOne,
-            SpecialKind::PeriodDoubling,
-        ),
-        // At a fold the multiplier through +1 and its neighbour near +1 can meet
-        // as a complex pair on one side of it; within the fold's step that pair
-        // belongs to the fold, not to a torus.
-        (
-            sb.complex_outside != sa.complex_outside && !folded,
-            Crossing::Complex,
-            SpecialKind::Torus,
-        ),
-    ];
-    let total_changed = sb.unstable() != sa.unstable();
-    for (changed, crossing, kind) in crossings {
-        if !(changed && total_changed) {
-            continue;
-        }
-        if let Ok(p) = locate(
-            tracker,
-            previous,
-            current.step,
-            settings,
-            Some((crossing, before)),
-        ) {
-            branch.special.push(special(kind, p, index));
-        }
-    }
-}
-
-fn special(kind: SpecialKind, p: Probe<CyclePoint>, after_point: usize) -> SpecialPoint {
-    SpecialPoint {
-        kind,
-        lambda: p.data.lambda,
-        omega: p.data.omega,
-        multipliers: p.data.multipliers.values.clone(),
-        after_point,
-        test: p.test,
-        point: Some(p.data),
-    }
-}
-
-/// Bisection between `base` and the step `h_end` on `dlambda/ds` (a fold, when
-/// `crossing` is `None`) or on the crossing's test function `|rho| - 1`.
-fn locate<F: SystemFamily + ?Sized>(
-    tracker: &mut Tracker<PeriodicProblem<'_, F>>,
-    base: &Point,
-    h_end: f64,
-    settings: &PeriodicSettings,
-    crossing: Option<(Crossing, &Multipliers)>,
-) -> Result<Probe<CyclePoint>, ProblemError> {
-    let test_start = match crossing {
-        None => base.dlambda(),
-        Some((kind, before)) => before
-            .crossing_test(kind)
-            .ok_or_else(|| ProblemError("no multiplier of that kind before the crossing".into()))?,
-    };
-    let method = settings.floquet;
-    let located = bisect(test_start, h_end, settings.lambda_tolerance, |h| {
-        let p = tracker.probe_from(base, h).map_err(ProblemError)?;
-        let test = match crossing {
-            // A fold is located on the tangent alone; Floquet only at the end.
-            None => p.dlambda(),
-            Some((kind, _)) => evaluate(tracker.problem_mut(), &p, method)?
-                .multipliers
-                .crossing_test(kind)
-                .ok_or_else(|| ProblemError("the crossing multiplier was lost".into()))?,
-        };
-        Ok(Probe {
-            test,
-            lambda: p.lambda,
-            data: p,
-        })
-    })?;
-    let point = evaluate(tracker.problem_mut(), &located.data, method)?;
-    Ok(Probe {
-        test: located.test,
-        lambda: located.lambda,
-        data: point,
+    let mut problem = PeriodicProblem::new(family, origin.hb.clone(), frequency);
+    problem.set_reference(&origin.guess);
+    let mut cycles = Cycles::new(origin.hb, settings.floquet, origin.from_equilibrium);
+    let events = events::<F>();
+    let events = events.each_ref().map(|e| &**e);
+    let run = driver::follow(
+        &mut cycles,
+        problem,
+        Start {
+            x: &origin.guess,
+            lambda: origin.lambda,
+            direction: &origin.direction,
+        },
+        settings.arclength,
+        &Limits {
+            lambda_min: settings.lambda_min,
+            lambda_max: settings.lambda_max,
+            max_points: settings.max_points,
+            lambda_tolerance: settings.lambda_tolerance,
+        },
+        &events,
+        observer,
+    )?;
+    Ok(PeriodicBranch {
+        points: run.points,
+        special: run.found,
+        end: run.end,
+        start: origin.start,
     })
 }

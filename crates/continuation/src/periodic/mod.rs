@@ -3,12 +3,15 @@
 //! location of folds, period doublings and torus bifurcations.
 
 mod branch;
+mod events;
 mod problem;
 mod solve;
 
 pub use branch::{
-    branch_from_hopf, CyclePoint, FloquetMethod, PeriodicBranch, PeriodicSettings, SpecialKind,
-    SpecialPoint,
+    branch_from_hopf, observed_branch_from_hopf, CyclePoint, FloquetMethod, PeriodicBranch,
+    PeriodicSettings, SpecialKind, SpecialPoint,
 };
 pub use problem::{Frequency, PeriodicProblem, PhaseCondition};
-pub use solve::{branch_from_point, repad, solve_cycle, LayoutMismatch};
+pub use solve::{
+    branch_from_point, observed_branch_from_point, repad, solve_cycle, LayoutMismatch,
+};

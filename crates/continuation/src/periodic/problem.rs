@@ -82,9 +82,7 @@ impl<'a, F: SystemFamily + ?Sized> PeriodicProblem<'a, F> {
 
     /// The system at `lambda`.
     pub fn system(&self, lambda: f64) -> Result<PolynomialSystem, ProblemError> {
-        self.family
-            .system(lambda)
-            .map_err(|e| ProblemError(e.to_string()))
+        Ok(self.family.system(lambda)?)
     }
 
     /// The fundamental frequency of the unknowns `x` for the system `sys`.

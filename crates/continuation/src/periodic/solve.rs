@@ -5,9 +5,10 @@
 
 use thiserror::Error;
 
-use super::branch::{evaluate, follow, CyclePoint, PeriodicBranch, PeriodicSettings};
+use super::branch::{evaluate, follow, CyclePoint, Origin, PeriodicBranch, PeriodicSettings};
 use super::problem::{Frequency, PeriodicProblem};
-use crate::arclength::{TrackError, Tracker};
+use crate::arclength::{ProblemError, StartFailure, TrackError, Tracker};
+use crate::driver::Observer;
 use crate::family::SystemFamily;
 use crate::hb::{HarmonicBalance, Layout};
 
@@ -59,10 +60,10 @@ fn scaled_guess<F: SystemFamily + ?Sized>(
     omega: f64,
     settings: &PeriodicSettings,
 ) -> Result<(HarmonicBalance, Vec<f64>), TrackError> {
-    let start_error = |reason: String| TrackError::Start { lambda, reason };
+    let start_error = |reason: StartFailure| TrackError::Start { lambda, reason };
     let sys = family
         .system(lambda)
-        .map_err(|e| start_error(e.to_string()))?;
+        .map_err(|e| start_error(ProblemError::from(e).into()))?;
     let hb = HarmonicBalance::new(sys.dofs(), settings.harmonics, sys.degree(), settings.scale);
     if coefficients.len() != hb.layout().len() {
         let mismatch = LayoutMismatch {
@@ -70,7 +71,7 @@ fn scaled_guess<F: SystemFamily + ?Sized>(
             dofs: sys.dofs(),
             harmonics: settings.harmonics,
         };
-        return Err(start_error(mismatch.to_string()));
+        return Err(start_error(mismatch.into()));
     }
     let mut guess: Vec<f64> = coefficients.iter().map(|c| c / settings.scale).collect();
     if !sys.is_forced() {
@@ -119,7 +120,7 @@ pub fn solve_cycle<F: SystemFamily + ?Sized>(
     let point = tracker.current().clone();
     evaluate(tracker.problem_mut(), &point, settings.floquet).map_err(|e| TrackError::Start {
         lambda,
-        reason: e.0,
+        reason: e.into(),
     })
 }
 
@@ -136,6 +137,17 @@ pub fn branch_from_point<F: SystemFamily + ?Sized>(
     forward: bool,
     settings: &PeriodicSettings,
 ) -> Result<PeriodicBranch, TrackError> {
+    observed_branch_from_point(family, point, forward, settings, &mut ())
+}
+
+/// [`branch_from_point`], telling `observer` of every point.
+pub fn observed_branch_from_point<F: SystemFamily + ?Sized>(
+    family: &F,
+    point: &CyclePoint,
+    forward: bool,
+    settings: &PeriodicSettings,
+    observer: &mut dyn Observer,
+) -> Result<PeriodicBranch, TrackError> {
     let (hb, guess) = scaled_guess(
         family,
         point.lambda,
@@ -150,16 +162,15 @@ pub fn branch_from_point<F: SystemFamily + ?Sized>(
         point.omega,
         if forward { "forward" } else { "backward" }
     );
-    follow(
-        family,
+    let origin = Origin {
         hb,
         guess,
-        point.lambda,
-        &direction,
-        settings,
+        lambda: point.lambda,
+        direction,
         start,
-        false,
-    )
+        from_equilibrium: false,
+    };
+    follow(family, origin, settings, observer)
 }
 
 #[cfg(test)]

@@ -3,8 +3,11 @@
 //! relative system (32) from the first Hopf point and from every further Hopf
 //! point that no branch has returned to.
 
-use continuation::equilibrium::{equilibrium_branch, BranchEnd, EquilibriumBranch, HopfPoint};
-use continuation::periodic::{branch_from_hopf, PeriodicBranch};
+use continuation::driver::Progress;
+use continuation::equilibrium::{
+    observed_equilibrium_branch, BranchEnd, EquilibriumBranch, HopfPoint,
+};
+use continuation::periodic::{observed_branch_from_hopf, PeriodicBranch};
 use joint_model::family::{Coordinates, JointFamily};
 use joint_model::{FixedPoint, NormalizedParams};
 use serde::Serialize;
@@ -71,7 +74,28 @@ pub struct BranchStudy {
 /// steps on, still close to the Hopf point.
 const CRITICALITY_POINT: usize = 3;
 
-/// Runs the branches of one task; `stage` hears what is being computed.
+/// Points between two progress reports of a branch.
+const PROGRESS_EVERY: usize = 50;
+
+/// The driver's progress of the branch `what` told to `stage` every
+/// [`PROGRESS_EVERY`] points: the points done and the parameter reached.
+pub(super) fn progress<'a>(
+    stage: &'a dyn Fn(&str),
+    what: &'a str,
+    parameter: &'a str,
+) -> impl FnMut(&Progress) + 'a {
+    move |p: &Progress| {
+        if p.points % PROGRESS_EVERY == 0 {
+            stage(&format!(
+                "{what}: {} of at most {} points, {parameter} = {:.6}",
+                p.points, p.max_points, p.lambda
+            ));
+        }
+    }
+}
+
+/// Runs the branches of one task; `stage` hears what is being computed and the
+/// progress of each branch.
 pub fn run(
     params: NormalizedParams,
     c: &Continuation,
@@ -88,7 +112,7 @@ pub fn run(
     };
     stage("equilibria");
     let mut failures = Vec::new();
-    let equilibrium = equilibria(&absolute, c, &mut failures)?;
+    let equilibrium = equilibria(&absolute, c, &mut failures, stage)?;
     let mut cycles: Vec<CycleBranch> = Vec::new();
     let mut comparisons = Vec::new();
     let mut chosen = match c.harmonics {
@@ -111,8 +135,11 @@ pub fn run(
         let settings = |n: usize| settings::periodic(c, params.ro, n);
         let (n, branch) = match chosen {
             Some(n) => {
-                stage(&format!("{label} (n = {n})"));
-                match branch_from_hopf(&relative, &start, &settings(n)) {
+                let what = format!("{label} (n = {n})");
+                stage(&what);
+                let parameter = c.parameter.to_string();
+                let mut observer = progress(stage, &what, &parameter);
+                match observed_branch_from_hopf(&relative, &start, &settings(n), &mut observer) {
                     Ok(b) => (n, b),
                     Err(e) => {
                         failures.push(Failure::new(label, e.to_string()));
@@ -121,14 +148,14 @@ pub fn run(
                 }
             }
             None => {
-                let heard = |n: usize| stage(&format!("{label}: harmonics n = {n}"));
+                let what = format!("{label}: harmonics");
                 let picked = harmonics::choose(
                     &relative,
                     &start,
                     settings,
                     c.auto_tolerance,
                     c.max_harmonics,
-                    &heard,
+                    (stage, &what, &c.parameter.to_string()),
                 );
                 let choice = match picked {
                     Ok(choice) => choice,
@@ -187,6 +214,7 @@ fn equilibria(
     family: &JointFamily,
     c: &Continuation,
     failures: &mut Vec<Failure>,
+    stage: &dyn Fn(&str),
 ) -> Result<EquilibriumBranch, Failure> {
     let at_start = family.params(c.start);
     let x0 = FixedPoint::solve(&at_start)
@@ -198,8 +226,15 @@ fn equilibria(
         })?
         .z;
     let es = settings::equilibrium(c, family.base.ro);
+    let parameter = c.parameter.to_string();
     let follow = |forward: bool| {
-        equilibrium_branch(family, &x0, c.start, forward, &es)
+        let what = if forward {
+            "equilibria forward"
+        } else {
+            "equilibria backward"
+        };
+        let mut observer = progress(stage, what, &parameter);
+        observed_equilibrium_branch(family, &x0, c.start, forward, &es, &mut observer)
             .map_err(|e| Failure::new("equilibria", e.to_string()))
     };
     let mut branch = follow(true)?;

@@ -81,7 +81,8 @@ pub struct Choice {
 }
 
 /// Follows the branch from `hopf` at n = 5, 7, ... until n agrees with n + 2 to
-/// `tolerance`. When `max` is reached first, or a branch at a larger n fails, the
+/// `tolerance`, telling `stage` what is computed (`what` and n) and the progress
+/// in `parameter`. When `max` is reached first, or a branch at a larger n fails, the
 /// last good branch is returned with the reason in `unconverged`; an error only
 /// when not even n = 5 could start.
 pub fn choose(
@@ -90,11 +91,13 @@ pub fn choose(
     settings: impl Fn(usize) -> PeriodicSettings,
     tolerance: f64,
     max: usize,
-    stage: &dyn Fn(usize),
+    (stage, what, parameter): (&dyn Fn(&str), &str, &str),
 ) -> Result<Choice, Failure> {
     let run = |n: usize| {
-        stage(n);
-        continuation::periodic::branch_from_hopf(family, hopf, &settings(n))
+        let what = format!("{what} n = {n}");
+        stage(&what);
+        let mut observer = super::branches::progress(stage, &what, parameter);
+        continuation::periodic::observed_branch_from_hopf(family, hopf, &settings(n), &mut observer)
             .map_err(|e| Failure::new(format!("harmonics: branch at n = {n}"), e.to_string()))
     };
     let mut choice = Choice {
