@@ -1,8 +1,8 @@
 //! Harmonic convergence of a periodic solution: the same cycle recomputed with more
 //! harmonics in the ansatz (53), and how much its radii (54), frequency and
 //! accuracy norm change. The paper found n = 5 harmonics enough for the traveling
-//! joint; this is how that claim is checked rather than assumed, and how a runner
-//! chooses n.
+//! joint; this is how that claim is checked rather than assumed. (The runner
+//! chooses n by comparing whole branches, in its harmonic study.)
 
 use thiserror::Error;
 
@@ -24,27 +24,6 @@ pub enum ConvergenceError {
         harmonics: usize,
         /// The corrector's error.
         source: TrackError,
-    },
-    /// `start` is zero or above `cap`.
-    #[error("no harmonic count in [{start}, {cap}] to try")]
-    EmptyRange {
-        /// The first count.
-        start: usize,
-        /// The last count.
-        cap: usize,
-    },
-    /// No count up to the cap met the tolerance.
-    #[error("no n in [{start}, {cap}] changes by less than {tolerance:e} to n + 2 (last comparison, n and change: {last:?})")]
-    NotConverged {
-        /// The first count tried.
-        start: usize,
-        /// The cap.
-        cap: usize,
-        /// The tolerance.
-        tolerance: f64,
-        /// The last `n` compared with `n + 2`, and the change; `None` if no two
-        /// successive solves converged.
-        last: Option<(usize, f64)>,
     },
 }
 
@@ -156,48 +135,4 @@ pub fn harmonic_convergence<F: SystemFamily + ?Sized>(
         levels.push(next);
     }
     Ok(levels)
-}
-
-/// The smallest `n` in `start, start + 2, ...` up to `cap` whose solution changes
-/// by less than `tolerance` (relative, in the radii and in the frequency) when
-/// recomputed with `n + 2` harmonics, starting from the solution `point` (any
-/// harmonics). Each solve starts from the last one that converged, or from `point`
-/// after a failure; an `n` whose solve (or that of `n + 2`) fails is passed over,
-/// as a truncation too coarse to have a solution near `point` is not converged.
-pub fn choose_harmonics<F: SystemFamily + ?Sized>(
-    family: &F,
-    point: &CyclePoint,
-    settings: &PeriodicSettings,
-    start: usize,
-    cap: usize,
-    tolerance: f64,
-) -> Result<usize, ConvergenceError> {
-    if start == 0 || start > cap {
-        return Err(ConvergenceError::EmptyRange { start, cap });
-    }
-    let mut previous: Option<HarmonicLevel> = None;
-    let mut last = None;
-    for n in (start..=cap + 2).step_by(2) {
-        let from = previous.as_ref().map_or(point, |l| &l.point);
-        let reference = previous.as_ref().map(|l| &l.point);
-        previous = match level(family, from, n, reference, settings) {
-            Ok(current) => {
-                if let Some(p) = &previous {
-                    if current.change() < tolerance {
-                        return Ok(p.harmonics);
-                    }
-                    last = Some((p.harmonics, current.change()));
-                }
-                Some(current)
-            }
-            Err(ConvergenceError::Solve { .. }) => None,
-            Err(e) => return Err(e),
-        };
-    }
-    Err(ConvergenceError::NotConverged {
-        start,
-        cap,
-        tolerance,
-        last,
-    })
 }

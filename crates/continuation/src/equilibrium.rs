@@ -13,7 +13,7 @@ use crate::driver::{
 };
 use crate::family::SystemFamily;
 use crate::polynomial::PolynomialSystem;
-use crate::vector_field::VectorField;
+use crate::vector_field::{Jacobian, VectorField};
 
 /// Settings of an equilibrium branch.
 #[derive(Debug, Clone, Copy, PartialEq)]

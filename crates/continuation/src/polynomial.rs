@@ -11,7 +11,7 @@
 
 use nalgebra::DMatrix;
 
-use crate::vector_field::VectorField;
+use crate::vector_field::{Jacobian, VectorField};
 
 /// One polynomial term `coefficient * prod_j u_j^powers[j]` in equation `equation`.
 #[derive(Debug, Clone, PartialEq)]
@@ -355,7 +355,9 @@ impl VectorField for FirstOrder<'_> {
             dx[n + i] = acc;
         }
     }
+}
 
+impl Jacobian for FirstOrder<'_> {
     fn jacobian(&self, _t: f64, x: &[f64], jac: &mut [f64]) {
         let s = self.system;
         let n = s.dofs();

@@ -7,15 +7,16 @@ use std::f64::consts::TAU;
 
 use continuation::arclength::Settings;
 use continuation::family::FamilyError;
-use continuation::floquet::monodromy_multipliers;
 use continuation::forced::{
     classify, simulate, stroboscopic, ClassifySettings, MotionKind, RunSettings,
 };
-use continuation::integrate::{Dopri5, Method};
+use continuation::integrate::{Dopri5, Dopri5Work};
 use continuation::periodic::{
     branch_from_point, solve_cycle, FloquetMethod, PeriodicSettings, PhaseCondition, SpecialKind,
 };
 use continuation::polynomial::{Monomial, PolynomialSystem};
+use continuation::vector_field::VectorField;
+use faer::c64;
 use nalgebra::DMatrix;
 
 const OMEGA: f64 = 1.2;
@@ -49,6 +50,48 @@ fn integrator() -> Dopri5 {
         max_steps: 10_000_000,
         ..Dopri5::default()
     }
+}
+
+/// The Duffing field with its variational equation, on `(x, v, Phi)` with the
+/// fundamental matrix `Phi` (row-major) of `J = [[0, 1], [1 - 3 x^2, -0.3]]`,
+/// written out here independently of the crate's harmonic-balance Floquet analysis.
+struct WithVariational<'a>(&'a PolynomialSystem);
+
+impl VectorField for WithVariational<'_> {
+    fn dim(&self) -> usize {
+        6
+    }
+
+    fn eval(&self, t: f64, z: &[f64], dz: &mut [f64]) {
+        self.0.first_order().unwrap().eval(t, &z[..2], &mut dz[..2]);
+        let stiffness = 1.0 - 3.0 * z[0] * z[0];
+        let phi = &z[2..];
+        for c in 0..2 {
+            dz[2 + c] = phi[2 + c];
+            dz[4 + c] = stiffness * phi[c] - 0.3 * phi[2 + c];
+        }
+    }
+}
+
+/// The multipliers of the forced orbit through `x0` at `t0` over one forcing
+/// period: the eigenvalues of the integrated fundamental matrix.
+fn monodromy_multipliers(
+    sys: &PolynomialSystem,
+    x0: &[f64],
+    t0: f64,
+) -> Result<[c64; 2], continuation::integrate::IntegrateError> {
+    let mut z = [x0[0], x0[1], 1.0, 0.0, 0.0, 1.0];
+    integrator().integrate(
+        &WithVariational(sys),
+        t0,
+        &mut z,
+        t0 + TAU / OMEGA,
+        &mut Dopri5Work::new(6),
+    )?;
+    let (a, b, c, d) = (z[2], z[3], z[4], z[5]);
+    let (half_trace, det) = (0.5 * (a + d), a * d - b * c);
+    let root = c64::new(half_trace * half_trace - det, 0.0).sqrt();
+    Ok([half_trace + root, half_trace - root])
 }
 
 /// The steady motion at `gamma` from `(1, 0)`, and the record.
@@ -142,14 +185,7 @@ fn harmonic_balance_period_doubling_is_where_time_integration_doubles() {
     let flip = |g: f64| {
         let (_, orbit) = steady(g, 3000);
         let sys = duffing(g).unwrap();
-        let (rho, _) = monodromy_multipliers(
-            &sys.first_order().unwrap(),
-            orbit.last_state(),
-            orbit.end(),
-            TAU / OMEGA,
-            Method::Dopri5(integrator()),
-        )
-        .unwrap();
+        let rho = monodromy_multipliers(&sys, orbit.last_state(), orbit.end()).unwrap();
         // Liouville: the product of the multipliers is exp(-0.3 T).
         let det = (rho[0] * rho[1]).re;
         assert!((det - (-0.3 * TAU / OMEGA).exp()).abs() < 1e-8, "{rho:?}");

@@ -180,7 +180,7 @@ pub fn three_dof(p: &NormalizedParams) -> Result<PolynomialSystem, ModelError> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use continuation::vector_field::VectorField;
+    use continuation::vector_field::{Jacobian, VectorField};
 
     fn reference() -> NormalizedParams {
         let mut p = NormalizedParams::reference();

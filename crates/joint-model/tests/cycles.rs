@@ -20,7 +20,7 @@ use continuation::periodic::{
     branch_from_hopf, repad, solve_cycle, CyclePoint, FloquetMethod, PeriodicBranch,
     PeriodicSettings, PhaseCondition,
 };
-use continuation::vector_field::VectorField;
+use continuation::vector_field::Jacobian;
 use joint_model::family::{Coordinates, JointFamily, Parameter};
 use joint_model::{motion, FixedPoint, Linearization, NormalizedParams};
 use nalgebra::Complex;

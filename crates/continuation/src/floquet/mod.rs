@@ -4,11 +4,9 @@
 //! and the kind of unit-circle crossing.
 
 mod hill;
-mod monodromy;
 mod multipliers;
 mod orbit;
 
 pub use hill::{hill_multipliers, HillError};
-pub use monodromy::monodromy_multipliers;
 pub use multipliers::{Crossing, Multipliers, Signature};
 pub use orbit::orbit_multipliers;

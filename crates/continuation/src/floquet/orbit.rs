@@ -21,7 +21,7 @@ use std::f64::consts::PI;
 use nalgebra::{Complex, DMatrix};
 
 use crate::hb::HarmonicBalance;
-use crate::integrate::{IntegrateError, Method};
+use crate::integrate::{Dopri5, Dopri5Work, IntegrateError};
 use crate::polynomial::PolynomialSystem;
 use crate::vector_field::VectorField;
 
@@ -141,26 +141,6 @@ impl VectorField for AlongOrbit {
             }
         }
     }
-
-    /// `d(A Phi)/dPhi`: the state matrix acting on every column of `Phi` (exact; the
-    /// field is linear in `Phi`).
-    fn jacobian(&self, t: f64, _phi: &[f64], out: &mut [f64]) {
-        let n = self.dofs;
-        let (cols, dim) = (2 * n, 4 * n * n);
-        let mut scratch = self.scratch.borrow_mut();
-        let (b, trig) = &mut *scratch;
-        self.stiffness_at(t, b, trig);
-        out[..dim * dim].fill(0.0);
-        for c in 0..cols {
-            for i in 0..n {
-                out[(i * cols + c) * dim + (n + i) * cols + c] = 1.0;
-                for l in 0..n {
-                    out[((n + i) * cols + c) * dim + l * cols + c] = -b[i * n + l];
-                    out[((n + i) * cols + c) * dim + (n + l) * cols + c] = -self.minv_c[i * n + l];
-                }
-            }
-        }
-    }
 }
 
 /// The Floquet multipliers of the HB solution `q` (scaled coefficients of `hb`)
@@ -170,14 +150,20 @@ pub fn orbit_multipliers(
     hb: &HarmonicBalance,
     q: &[f64],
     omega: f64,
-    method: Method,
+    solver: Dopri5,
 ) -> Result<Vec<Complex<f64>>, IntegrateError> {
     let along = AlongOrbit::new(sys, hb, q, omega)?;
     let n = 2 * sys.dofs();
     let mut phi: Vec<f64> = (0..n * n)
         .map(|k| if k / n == k % n { 1.0 } else { 0.0 })
         .collect();
-    method.integrate(&along, 0.0, &mut phi, 2.0 * PI / omega)?;
+    solver.integrate(
+        &along,
+        0.0,
+        &mut phi,
+        2.0 * PI / omega,
+        &mut Dopri5Work::new(n * n),
+    )?;
     let matrix = DMatrix::from_row_slice(n, n, &phi);
     Ok(matrix.complex_eigenvalues().iter().copied().collect())
 }

@@ -5,7 +5,7 @@ use super::{
     classify, lyapunov_exponents, simulate, stroboscopic, Classification, ClassifySettings,
     ForcedError, Lyapunov, LyapunovSettings, RunSettings, Section, Trajectory,
 };
-use crate::vector_field::VectorField;
+use crate::vector_field::Jacobian;
 
 /// The settings of the three steps.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -33,7 +33,7 @@ pub struct Analysis {
 
 /// Runs `field` (forced with period `period`) from `x0` at time 0, then
 /// computes the exponents from the end of the record and classifies the motion.
-pub fn analyse<F: VectorField + ?Sized>(
+pub fn analyse<F: Jacobian + ?Sized>(
     field: &F,
     x0: &[f64],
     period: f64,

@@ -13,7 +13,7 @@ use std::cell::RefCell;
 
 use super::ForcedError;
 use crate::integrate::{Dopri5, Dopri5Work, Stats};
-use crate::vector_field::VectorField;
+use crate::vector_field::{Jacobian, VectorField};
 
 /// A field of dimension `n` with `k` tangent vectors: the state `z = (x, V)`,
 /// `V` the `n x k` matrix of the vectors (row-major after `x`), and
@@ -28,7 +28,7 @@ pub struct Tangent<'a, F: ?Sized> {
     jac: RefCell<Vec<f64>>,
 }
 
-impl<'a, F: VectorField + ?Sized> Tangent<'a, F> {
+impl<'a, F: Jacobian + ?Sized> Tangent<'a, F> {
     /// `field` with `vectors` tangent vectors.
     pub fn new(field: &'a F, vectors: usize) -> Self {
         let n = field.dim();
@@ -55,7 +55,7 @@ impl<'a, F: VectorField + ?Sized> Tangent<'a, F> {
     }
 }
 
-impl<F: VectorField + ?Sized> VectorField for Tangent<'_, F> {
+impl<F: Jacobian + ?Sized> VectorField for Tangent<'_, F> {
     fn dim(&self) -> usize {
         let n = self.field.dim();
         n + n * self.vectors
@@ -67,38 +67,6 @@ impl<F: VectorField + ?Sized> VectorField for Tangent<'_, F> {
         let (dx, dv) = dz.split_at_mut(n);
         self.field.eval(t, x, dx);
         self.apply(t, x, v, &mut self.jac.borrow_mut(), dv);
-    }
-
-    /// Exact in the blocks `df/dx` and `d(J V)/dV`; `d(J V)/dx`, which needs second
-    /// derivatives of the wrapped field, by central differences of `J`. The explicit
-    /// integrators never call it.
-    fn jacobian(&self, t: f64, z: &[f64], out: &mut [f64]) {
-        let (n, k) = (self.field.dim(), self.vectors);
-        let dim = n + n * k;
-        let (x, v) = z.split_at(n);
-        let mut jac = self.jac.borrow_mut();
-        out.fill(0.0);
-        self.field.jacobian(t, x, &mut jac);
-        for i in 0..n {
-            out[i * dim..i * dim + n].copy_from_slice(&jac[i * n..(i + 1) * n]);
-            for c in 0..k {
-                for l in 0..n {
-                    out[(n + i * k + c) * dim + n + l * k + c] = jac[i * n + l];
-                }
-            }
-        }
-        let (mut shifted, mut plus, mut minus) = (x.to_vec(), vec![0.0; n * k], vec![0.0; n * k]);
-        for m in 0..n {
-            let delta = f64::EPSILON.cbrt() * x[m].abs().max(1.0);
-            shifted[m] = x[m] + delta;
-            self.apply(t, &shifted, v, &mut jac, &mut plus);
-            shifted[m] = x[m] - delta;
-            self.apply(t, &shifted, v, &mut jac, &mut minus);
-            shifted[m] = x[m];
-            for (r, (p, q)) in plus.iter().zip(&minus).enumerate() {
-                out[(n + r) * dim + m] = (p - q) / (2.0 * delta);
-            }
-        }
     }
 }
 
@@ -164,7 +132,7 @@ impl Lyapunov {
 
 /// The `settings.exponents` largest Lyapunov exponents of `field` along the orbit
 /// from `x0` at `t0`.
-pub fn lyapunov_exponents<F: VectorField + ?Sized>(
+pub fn lyapunov_exponents<F: Jacobian + ?Sized>(
     field: &F,
     x0: &[f64],
     t0: f64,
@@ -289,7 +257,6 @@ fn orthonormalize(v: &mut [f64], n: usize, k: usize, logs: &mut [f64]) -> Result
 mod tests {
     use super::*;
     use crate::forced::test_systems::{duffing, forced_linear, Lorenz};
-    use crate::integrate::Variational;
 
     fn settings(exponents: usize, interval: f64, renormalizations: usize) -> LyapunovSettings {
         LyapunovSettings {
@@ -368,20 +335,6 @@ mod tests {
         );
         assert!((l.exponents[0] + l.exponents[1] + 0.05).abs() < 1e-6);
         assert!(l.largest() > 5.0 * l.largest_error());
-    }
-
-    #[test]
-    fn tangent_jacobian_is_the_variational_one_for_a_full_set() {
-        // With n vectors the layouts of Tangent and Variational coincide.
-        let z: Vec<f64> = (0..12).map(|k| 0.3 + 0.7 * (k as f64).sin()).collect();
-        let (mut a, mut b) = (vec![0.0; 144], vec![0.0; 144]);
-        Tangent::new(&Lorenz, 3).jacobian(0.0, &z, &mut a);
-        Variational::new(&Lorenz).jacobian(0.0, &z, &mut b);
-        assert!(a.iter().zip(&b).all(|(x, y)| (x - y).abs() < 1e-8));
-        let (mut fa, mut fb) = (vec![0.0; 12], vec![0.0; 12]);
-        Tangent::new(&Lorenz, 3).eval(0.0, &z, &mut fa);
-        Variational::new(&Lorenz).eval(0.0, &z, &mut fb);
-        assert_eq!(fa, fb);
     }
 
     #[test]

@@ -294,7 +294,7 @@ mod tests {
     use crate::forced::test_systems::{duffing, forced_linear, ForcedVanDerPol};
     use crate::forced::{analyse, AnalysisSettings, LyapunovSettings, RunSettings};
     use crate::integrate::Dopri5;
-    use crate::vector_field::VectorField;
+    use crate::vector_field::Jacobian;
 
     fn integrator() -> Dopri5 {
         Dopri5 {
@@ -320,7 +320,7 @@ mod tests {
     /// The steady motion of `field` forced at `omega` from `x0`: a transient, a
     /// record of `periods` (sampled finely enough to give the size of the motion)
     /// and the largest exponent along it.
-    fn steady<F: VectorField>(field: &F, x0: &[f64], omega: f64, periods: usize) -> Classification {
+    fn steady<F: Jacobian>(field: &F, x0: &[f64], omega: f64, periods: usize) -> Classification {
         let period = std::f64::consts::TAU / omega;
         let settings = AnalysisSettings {
             run: RunSettings {

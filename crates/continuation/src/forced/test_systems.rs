@@ -3,7 +3,7 @@
 use nalgebra::DMatrix;
 
 use crate::polynomial::{Monomial, PolynomialSystem};
-use crate::vector_field::VectorField;
+use crate::vector_field::{Jacobian, VectorField};
 
 /// `u'' + 2 zeta omega u' + omega^2 u = force cos(forcing t)`.
 pub fn forced_linear(omega: f64, zeta: f64, force: f64, forcing: f64) -> PolynomialSystem {
@@ -72,7 +72,9 @@ impl VectorField for Lorenz {
         dx[1] = x[0] * (RHO - x[2]) - x[1];
         dx[2] = x[0] * x[1] - BETA * x[2];
     }
+}
 
+impl Jacobian for Lorenz {
     fn jacobian(&self, _t: f64, x: &[f64], jac: &mut [f64]) {
         jac.copy_from_slice(&[
             -SIGMA,
@@ -104,7 +106,9 @@ impl VectorField for ForcedVanDerPol {
         dx[0] = x[1];
         dx[1] = self.mu * (1.0 - x[0] * x[0]) * x[1] - x[0] + self.a * (self.omega * t).cos();
     }
+}
 
+impl Jacobian for ForcedVanDerPol {
     fn jacobian(&self, _t: f64, x: &[f64], jac: &mut [f64]) {
         jac.copy_from_slice(&[
             0.0,

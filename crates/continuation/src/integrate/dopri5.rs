@@ -763,9 +763,6 @@ mod tests {
         fn eval(&self, t: f64, x: &[f64], dx: &mut [f64]) {
             dx[0] = if t > self.from { f64::NAN } else { -x[0] };
         }
-        fn jacobian(&self, _t: f64, _x: &[f64], jac: &mut [f64]) {
-            jac[0] = -1.0;
-        }
     }
 
     #[test]
@@ -833,9 +830,6 @@ mod tests {
         }
         fn eval(&self, _t: f64, x: &[f64], dx: &mut [f64]) {
             dx[0] = x[0] * x[0];
-        }
-        fn jacobian(&self, _t: f64, x: &[f64], jac: &mut [f64]) {
-            jac[0] = 2.0 * x[0];
         }
     }
 

@@ -59,10 +59,6 @@ impl VectorField for DampedOscillator {
         dx[0] = a[0] * x[0] + a[1] * x[1];
         dx[1] = a[2] * x[0] + a[3] * x[1];
     }
-
-    fn jacobian(&self, _t: f64, _x: &[f64], jac: &mut [f64]) {
-        jac.copy_from_slice(&self.matrix());
-    }
 }
 
 /// `x' = -k (x - cos t)`: relaxation towards a moving target, non-autonomous.
@@ -91,10 +87,6 @@ impl VectorField for Relaxation {
     fn eval(&self, t: f64, x: &[f64], dx: &mut [f64]) {
         dx[0] = -self.k * (x[0] - t.cos());
     }
-
-    fn jacobian(&self, _t: f64, _x: &[f64], jac: &mut [f64]) {
-        jac[0] = -self.k;
-    }
 }
 
 /// The Van der Pol oscillator `x' = y`, `y' = mu (1 - x^2) y - x`.
@@ -103,11 +95,6 @@ pub struct VanDerPol {
 }
 
 impl VanDerPol {
-    /// The divergence `mu (1 - x^2)` of the field, the integrand of Liouville's formula.
-    pub fn divergence(&self, x: &[f64]) -> f64 {
-        self.mu * (1.0 - x[0] * x[0])
-    }
-
     /// Times and states of the first `count` crossings of the section `y = 0`,
     /// `y` decreasing, once the orbit from `(2, 0)` has settled on the limit cycle.
     ///
@@ -180,12 +167,5 @@ impl VectorField for VanDerPol {
     fn eval(&self, _t: f64, x: &[f64], dx: &mut [f64]) {
         dx[0] = x[1];
         dx[1] = self.mu * (1.0 - x[0] * x[0]) * x[1] - x[0];
-    }
-
-    fn jacobian(&self, _t: f64, x: &[f64], jac: &mut [f64]) {
-        jac[0] = 0.0;
-        jac[1] = 1.0;
-        jac[2] = -2.0 * self.mu * x[0] * x[1] - 1.0;
-        jac[3] = self.mu * (1.0 - x[0] * x[0]);
     }
 }

@@ -13,13 +13,14 @@ use crate::equilibrium::HopfPoint;
 use crate::family::SystemFamily;
 use crate::floquet::{hill_multipliers, orbit_multipliers, Multipliers};
 use crate::hb::{HarmonicBalance, Part};
-use crate::integrate::{Dopri5, Method};
+use crate::integrate::Dopri5;
 
 /// How Floquet multipliers are computed at each point.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum FloquetMethod {
-    /// Eigenvalues of the monodromy matrix from the variational equations.
-    Monodromy(Method),
+    /// Eigenvalues of the monodromy matrix from the variational equations along
+    /// the HB orbit, integrated by this solver.
+    Monodromy(Dopri5),
     /// Hill's method on the HB Jacobian (no integration).
     Hill,
 }
@@ -28,11 +29,11 @@ impl Default for FloquetMethod {
     /// Monodromy by DOPRI5 at `rtol = 1e-8`: multipliers to about 1e-8, far below
     /// the HB error of the accuracy norm anywhere but next to a Hopf point.
     fn default() -> Self {
-        FloquetMethod::Monodromy(Method::Dopri5(Dopri5 {
+        FloquetMethod::Monodromy(Dopri5 {
             rtol: 1e-8,
             atol: 1e-10,
             ..Dopri5::default()
-        }))
+        })
     }
 }
 

@@ -2,10 +2,10 @@
 //! change from n to n + 2 harmonics is an estimate of the error of n, and the
 //! chosen n meets the tolerance.
 
-use continuation::convergence::{choose_harmonics, harmonic_convergence, ConvergenceError};
+use continuation::convergence::harmonic_convergence;
 use continuation::hb::{HarmonicBalance, Layout};
 use continuation::integrate::Dopri5Work;
-use continuation::periodic::{branch_from_point, repad, solve_cycle, CyclePoint, PeriodicSettings};
+use continuation::periodic::{branch_from_point, repad, solve_cycle, CyclePoint};
 
 use crate::problems::{settings, settle, Duffing};
 
@@ -98,35 +98,4 @@ fn the_change_to_n_plus_2_estimates_the_error_of_n() {
         );
     }
     assert!(relative_error(&high[1].point, truth) < 1e-5);
-}
-
-#[test]
-fn the_chosen_harmonics_meet_the_tolerance() {
-    let family = |w: f64| MODEL.system(w);
-    let (point, truth) = resonant();
-    let ps = settings(7, 0.0, 2.0);
-    let tolerance = 1e-6;
-    let n = choose_harmonics(&family, &point, &ps, 1, 21, tolerance).unwrap();
-    let at = |harmonics: usize| {
-        let s = PeriodicSettings { harmonics, ..ps };
-        let from = Layout {
-            dofs: 1,
-            harmonics: 7,
-        };
-        let guess = repad(&point.coefficients, from, Layout { harmonics, ..from }).unwrap();
-        solve_cycle(&family, OMEGA, &guess, 0.0, &s).unwrap()
-    };
-    assert!(relative_error(&at(n), truth) < 3.0 * tolerance);
-    assert!(
-        relative_error(&at(n - 2), truth) > tolerance / 3.0,
-        "n = {n} is not the smallest"
-    );
-    assert!(matches!(
-        choose_harmonics(&family, &point, &ps, 1, 3, tolerance),
-        Err(ConvergenceError::NotConverged { .. })
-    ));
-    assert!(matches!(
-        choose_harmonics(&family, &point, &ps, 5, 3, tolerance),
-        Err(ConvergenceError::EmptyRange { .. })
-    ));
 }
