@@ -15,6 +15,8 @@
 mod event;
 mod fold;
 mod observer;
+#[cfg(test)]
+mod tests;
 
 pub use event::{Candidate, Event, LocateError, Step};
 pub use fold::{Fold, RecordFold};
