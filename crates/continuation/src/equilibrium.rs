@@ -4,7 +4,7 @@
 //! imaginary axis) and folds (a real eigenvalue through zero).
 
 use faer::MatMut;
-use nalgebra::{Complex, DMatrix, DVector};
+use faer::{c64, Mat};
 
 use crate::arclength::{Point, Problem, ProblemError, Settings, TrackError};
 pub use crate::driver::BranchEnd;
@@ -40,7 +40,7 @@ pub struct EquilibriumPoint {
     /// The rest point (physical coordinates).
     pub x: Vec<f64>,
     /// Eigenvalues of the first-order Jacobian, by decreasing real part.
-    pub eigenvalues: Vec<Complex<f64>>,
+    pub eigenvalues: Vec<c64>,
     /// Whether all eigenvalues have negative real parts.
     pub stable: bool,
 }
@@ -59,7 +59,7 @@ pub struct HopfPoint {
     pub real_part: f64,
     /// The critical eigenvector for `+i omega` (first-order state, length `2N`),
     /// normalized to unit length with its first component real.
-    pub eigenvector: Vec<Complex<f64>>,
+    pub eigenvector: Vec<c64>,
     /// Whether the pair enters the right half plane with growing lambda.
     pub destabilizing: bool,
 }
@@ -163,7 +163,7 @@ fn state_jacobian<F: SystemFamily + ?Sized>(
     family: &F,
     lambda: f64,
     x: &[f64],
-) -> Result<DMatrix<f64>, ProblemError> {
+) -> Result<Mat<f64>, ProblemError> {
     let sys = family.system(lambda)?;
     let field = sys.first_order().ok_or(ProblemError::SingularMass)?;
     let n = field.dim();
@@ -171,18 +171,19 @@ fn state_jacobian<F: SystemFamily + ?Sized>(
     state[..x.len()].copy_from_slice(x);
     let mut jac = vec![0.0; n * n];
     field.jacobian(0.0, &state, &mut jac);
-    Ok(DMatrix::from_row_slice(n, n, &jac))
+    Ok(Mat::from_fn(n, n, |i, j| jac[i * n + j]))
 }
 
-fn sorted_eigenvalues(a: &DMatrix<f64>) -> Vec<Complex<f64>> {
-    let mut ev: Vec<Complex<f64>> = a.complex_eigenvalues().iter().copied().collect();
+/// The eigenvalues of `a` by decreasing real part, then imaginary part.
+fn sorted_eigenvalues(a: &Mat<f64>) -> Result<Vec<c64>, ProblemError> {
+    let mut ev = a.eigenvalues().map_err(|_| ProblemError::Eigen)?;
     ev.sort_by(|a, b| b.re.total_cmp(&a.re).then(b.im.total_cmp(&a.im)));
-    ev
+    Ok(ev)
 }
 
 /// The largest real part among the complex (non-real) eigenvalues: its sign
 /// change is a Hopf point. `-inf` when there is no complex pair.
-fn hopf_test(ev: &[Complex<f64>]) -> f64 {
+fn hopf_test(ev: &[c64]) -> f64 {
     let scale = ev.iter().map(|l| l.norm()).fold(0.0, f64::max);
     ev.iter()
         .filter(|l| l.im.abs() > 1e-8 * scale)
@@ -190,35 +191,27 @@ fn hopf_test(ev: &[Complex<f64>]) -> f64 {
         .fold(f64::NEG_INFINITY, f64::max)
 }
 
-/// The eigenvector of `a` for the eigenvalue nearest `i omega`, by inverse
-/// iteration, normalized with a real first component of maximal modulus.
-fn critical_eigenvector(a: &DMatrix<f64>, omega: f64) -> Vec<Complex<f64>> {
-    let n = a.nrows();
-    let shift = Complex::new(0.0, omega * (1.0 + 1e-9));
-    let shifted = DMatrix::from_fn(n, n, |i, j| {
-        Complex::new(a[(i, j)], 0.0)
-            - if i == j {
-                shift
-            } else {
-                Complex::new(0.0, 0.0)
-            }
-    });
-    let lu = shifted.lu();
-    let mut v = DVector::from_fn(n, |i, _| Complex::new(1.0 + i as f64 * 0.1, 0.3));
-    for _ in 0..3 {
-        if let Some(next) = lu.solve(&v) {
-            v = next.clone() / Complex::new(next.norm(), 0.0);
-        }
-    }
+/// The eigenvector of `a` for its eigenvalue nearest `i omega`, from the
+/// eigendecomposition, normalized to unit length with a real positive first
+/// component.
+fn critical_eigenvector(a: &Mat<f64>, omega: f64) -> Result<Vec<c64>, ProblemError> {
+    let evd = a.eigen().map_err(|_| ProblemError::Eigen)?;
+    let (s, u) = (evd.S(), evd.U());
+    let target = c64::new(0.0, omega);
+    let k = (0..a.nrows())
+        .min_by(|&i, &j| (s[i] - target).norm().total_cmp(&(s[j] - target).norm()))
+        .ok_or(ProblemError::Eigen)?;
+    let v: Vec<c64> = (0..a.nrows()).map(|i| u[(i, k)]).collect();
+    let norm = v.iter().map(|c| c.norm_sqr()).sum::<f64>().sqrt();
     let pivot = v[0];
-    let phase = pivot.conj() / Complex::new(pivot.norm().max(1e-300), 0.0);
-    v.iter().map(|c| c * phase).collect()
+    let phase = pivot.conj() / (pivot.norm().max(1e-300) * norm);
+    Ok(v.iter().map(|c| c * phase).collect())
 }
 
 /// An equilibrium with the first-order Jacobian its eigenvalues are of.
 struct Evaluated {
     point: EquilibriumPoint,
-    jacobian: DMatrix<f64>,
+    jacobian: Mat<f64>,
 }
 
 /// What is found on an equilibrium branch.
@@ -242,7 +235,7 @@ impl<'a, F: SystemFamily + ?Sized> Branch for Equilibria<'a, F> {
     fn evaluate(&mut self, _: &mut Self::Problem, p: &Point) -> Result<Evaluated, ProblemError> {
         let x: Vec<f64> = p.x.iter().map(|v| v * self.scale).collect();
         let jacobian = state_jacobian(self.family, p.lambda, &x)?;
-        let eigenvalues = sorted_eigenvalues(&jacobian);
+        let eigenvalues = sorted_eigenvalues(&jacobian)?;
         let stable = eigenvalues.iter().all(|l| l.re < 0.0);
         Ok(Evaluated {
             point: EquilibriumPoint {
@@ -292,7 +285,7 @@ impl<F: SystemFamily + ?Sized> Event<Equilibria<'_, F>> for Hopf {
             lambda: point.lambda,
             omega: pair.im,
             real_part: pair.re,
-            eigenvector: critical_eigenvector(&located.jacobian, pair.im),
+            eigenvector: critical_eigenvector(&located.jacobian, pair.im)?,
             destabilizing: (test_start < 0.0) == (step.before.dlambda() > 0.0),
             x: point.x.clone(),
         }))

@@ -10,8 +10,8 @@
 //! Lazarus and Thomas (2010): the eigenvectors whose spectrum in the complex
 //! exponential basis is centred on harmonic 0.
 
+use faer::c64 as Complex64;
 use faer::{Mat, MatRef};
-use nalgebra::Complex;
 
 use crate::hb::Layout;
 use crate::polynomial::PolynomialSystem;
@@ -34,7 +34,7 @@ pub fn hill_multipliers(
     layout: Layout,
     jq: MatRef<'_, f64>,
     omega: f64,
-) -> Result<Vec<Complex<f64>>, HillError> {
+) -> Result<Vec<Complex64>, HillError> {
     let (n, b, m) = (layout.dofs, layout.block(), layout.len());
     let minv = sys
         .mass()
@@ -73,14 +73,14 @@ pub fn hill_multipliers(
     }
     let evd = a.eigen().map_err(|_| HillError::Eigen)?;
     let (s, u) = (evd.S(), evd.U());
-    let mut scored: Vec<(f64, Complex<f64>)> = (0..2 * m)
+    let mut scored: Vec<(f64, Complex64)> = (0..2 * m)
         .map(|k| {
             let centre = centroid(layout, |r| {
                 let z = u[(r, k)];
-                Complex::new(z.re, z.im)
+                Complex64::new(z.re, z.im)
             });
             let z = s[k];
-            (centre.abs(), Complex::new(z.re, z.im))
+            (centre.abs(), Complex64::new(z.re, z.im))
         })
         .collect();
     scored.sort_by(|x, y| {
@@ -97,7 +97,7 @@ pub fn hill_multipliers(
 
 /// The mean harmonic index of an eigenvector in the exponential basis
 /// `c_k = (a_k - i b_k)/2`, `c_-k = (a_k + i b_k)/2`, weighted by `|c_k|^2`.
-fn centroid(layout: Layout, v: impl Fn(usize) -> Complex<f64>) -> f64 {
+fn centroid(layout: Layout, v: impl Fn(usize) -> Complex64) -> f64 {
     let b = layout.block();
     let (mut weight, mut moment) = (0.0, 0.0);
     for i in 0..layout.dofs {
@@ -105,7 +105,7 @@ fn centroid(layout: Layout, v: impl Fn(usize) -> Complex<f64>) -> f64 {
         weight += d.norm_sqr();
         for k in 1..=layout.harmonics {
             let (a, bb) = (v(i * b + 2 * k - 1), v(i * b + 2 * k));
-            let i_b = Complex::new(-bb.im, bb.re);
+            let i_b = Complex64::new(-bb.im, bb.re);
             let plus = (a - i_b) * 0.5;
             let minus = (a + i_b) * 0.5;
             let (wp, wm) = (plus.norm_sqr(), minus.norm_sqr());

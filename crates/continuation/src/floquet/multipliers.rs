@@ -1,7 +1,7 @@
 //! Floquet multipliers of a periodic solution and what they say: stability, the
 //! accuracy norm of an autonomous cycle, and the kinds of unit-circle crossing.
 
-use nalgebra::Complex;
+use faer::c64 as Complex64;
 
 /// Counts of non-trivial multipliers outside the unit circle, by where they left it.
 /// A change between two branch points names the bifurcation between them.
@@ -26,7 +26,7 @@ impl Signature {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Multipliers {
     /// All multipliers, sorted by decreasing modulus.
-    pub values: Vec<Complex<f64>>,
+    pub values: Vec<Complex64>,
     /// Index in `values` of the trivial multiplier (an autonomous cycle's phase
     /// shift, exactly 1 for an exact solution); `None` for a forced response.
     pub trivial: Option<usize>,
@@ -46,7 +46,7 @@ const REAL_TOLERANCE: f64 = 1e-7;
 impl Multipliers {
     /// Multipliers of an autonomous cycle: the one closest to 1 is trivial.
     /// `measures_accuracy`: whether its distance from 1 is the accuracy norm.
-    pub fn autonomous(values: Vec<Complex<f64>>, measures_accuracy: bool) -> Self {
+    pub fn autonomous(values: Vec<Complex64>, measures_accuracy: bool) -> Self {
         let mut m = Self::forced(values);
         m.measures_accuracy = measures_accuracy;
         m.trivial = m
@@ -71,7 +71,7 @@ impl Multipliers {
     }
 
     /// Multipliers of a forced (non-autonomous) periodic response: none is trivial.
-    pub fn forced(mut values: Vec<Complex<f64>>) -> Self {
+    pub fn forced(mut values: Vec<Complex64>) -> Self {
         values.sort_by(|a, b| b.norm().total_cmp(&a.norm()).then(b.im.total_cmp(&a.im)));
         Self {
             values,
@@ -82,7 +82,7 @@ impl Multipliers {
     }
 
     /// The non-trivial multipliers.
-    pub fn nontrivial(&self) -> impl Iterator<Item = Complex<f64>> + '_ {
+    pub fn nontrivial(&self) -> impl Iterator<Item = Complex64> + '_ {
         self.values
             .iter()
             .enumerate()
@@ -105,7 +105,7 @@ impl Multipliers {
 
     /// The non-trivial multipliers, each with whether it counts as real (a
     /// trivial multiplier's partner counts as real).
-    fn classified(&self) -> impl Iterator<Item = (Complex<f64>, bool)> + '_ {
+    fn classified(&self) -> impl Iterator<Item = (Complex64, bool)> + '_ {
         self.values
             .iter()
             .enumerate()
@@ -143,7 +143,7 @@ impl Multipliers {
     }
 }
 
-fn is_real(v: Complex<f64>) -> bool {
+fn is_real(v: Complex64) -> bool {
     v.im.abs() <= REAL_TOLERANCE * v.norm().max(1e-300)
 }
 

@@ -18,8 +18,9 @@
 use std::cell::RefCell;
 use std::f64::consts::PI;
 
-use nalgebra::{Complex, DMatrix};
+use faer::{c64, Mat};
 
+use crate::arclength::ProblemError;
 use crate::hb::HarmonicBalance;
 use crate::integrate::{Dopri5, Dopri5Work, IntegrateError};
 use crate::polynomial::PolynomialSystem;
@@ -151,7 +152,7 @@ pub fn orbit_multipliers(
     q: &[f64],
     omega: f64,
     solver: Dopri5,
-) -> Result<Vec<Complex<f64>>, IntegrateError> {
+) -> Result<Vec<c64>, ProblemError> {
     let along = AlongOrbit::new(sys, hb, q, omega)?;
     let n = 2 * sys.dofs();
     let mut phi: Vec<f64> = (0..n * n)
@@ -164,6 +165,6 @@ pub fn orbit_multipliers(
         2.0 * PI / omega,
         &mut Dopri5Work::new(n * n),
     )?;
-    let matrix = DMatrix::from_row_slice(n, n, &phi);
-    Ok(matrix.complex_eigenvalues().iter().copied().collect())
+    let matrix = Mat::from_fn(n, n, |i, j| phi[i * n + j]);
+    Ok(matrix.eigenvalues().map_err(|_| ProblemError::Eigen)?)
 }

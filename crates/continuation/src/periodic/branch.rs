@@ -2,8 +2,8 @@
 //! Floquet multipliers at every point, location of folds, period doublings and
 //! torus bifurcations between points, and the stop conditions.
 
+use faer::c64 as Complex64;
 use faer::Mat;
-use nalgebra::Complex;
 
 use super::events::{events, Cycles};
 use super::problem::{Frequency, PeriodicProblem, PhaseCondition};
@@ -113,7 +113,7 @@ pub struct SpecialPoint {
     /// The frequency there.
     pub omega: f64,
     /// The multipliers there.
-    pub multipliers: Vec<Complex<f64>>,
+    pub multipliers: Vec<Complex64>,
     /// Index of the branch point after which it lies.
     pub after_point: usize,
     /// The value of its defining condition there (e.g. `dlambda/ds` at a fold,
