@@ -3,8 +3,9 @@
 //! The crate sees a polynomial second-order system ([`polynomial::PolynomialSystem`])
 //! or a first-order vector field ([`vector_field::VectorField`]), never a particular
 //! machine. It provides harmonic balance, Newton, pseudo-arclength tracking of
-//! equilibrium and periodic branches, Floquet multipliers, detection and location of
-//! Hopf points, folds, period doublings and torus bifurcations, and time integration.
+//! equilibrium and periodic branches on one branch driver ([`driver`]), Floquet
+//! multipliers, detection and location of Hopf points, folds, branch points, period
+//! doublings and torus bifurcations (the driver's events), and time integration.
 
 pub mod arclength;
 pub mod convergence;

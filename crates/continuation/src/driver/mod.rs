@@ -10,6 +10,14 @@
 //! ([`crate::periodic`]), and curves whose unknowns include a second parameter
 //! alike. The loop below is the only step/fail loop of the crate.
 //!
+//! - A new event of an existing branch: one type implementing [`Event`] for that
+//!   branch (`detect`, `test`, `record`) next to the branch's other events
+//!   (`equilibrium.rs`, `periodic/events.rs`), and one entry in its event list.
+//! - A new problem (e.g. a two-parameter curve whose unknowns include the second
+//!   parameter): its [`arclength::Problem`], a [`Branch`] (what a point is
+//!   evaluated to, what an event records, its own stop), its events, and one
+//!   call of [`follow`]. The tests of this module show both on a toy curve.
+//!
 //! [`arclength::Problem`]: crate::arclength::Problem
 
 mod event;

@@ -166,5 +166,5 @@ pub fn orbit_multipliers(
         &mut Dopri5Work::new(n * n),
     )?;
     let matrix = Mat::from_fn(n, n, |i, j| phi[i * n + j]);
-    Ok(matrix.eigenvalues().map_err(|_| ProblemError::Eigen)?)
+    matrix.eigenvalues().map_err(|_| ProblemError::Eigen)
 }
