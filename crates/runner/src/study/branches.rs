@@ -77,6 +77,10 @@ const CRITICALITY_POINT: usize = 3;
 /// Points between two progress reports of a branch.
 const PROGRESS_EVERY: usize = 50;
 
+/// Where a branch's progress goes: the task's stage, what is followed, and the
+/// name of the parameter.
+pub(super) type Report<'a> = (&'a dyn Fn(&str), &'a str, &'a str);
+
 /// The driver's progress of the branch `what` told to `stage` every
 /// [`PROGRESS_EVERY`] points: the points done and the parameter reached.
 pub(super) fn progress<'a>(
@@ -85,7 +89,7 @@ pub(super) fn progress<'a>(
     parameter: &'a str,
 ) -> impl FnMut(&Progress) + 'a {
     move |p: &Progress| {
-        if p.points % PROGRESS_EVERY == 0 {
+        if p.points.is_multiple_of(PROGRESS_EVERY) {
             stage(&format!(
                 "{what}: {} of at most {} points, {parameter} = {:.6}",
                 p.points, p.max_points, p.lambda

@@ -91,7 +91,7 @@ pub fn choose(
     settings: impl Fn(usize) -> PeriodicSettings,
     tolerance: f64,
     max: usize,
-    (stage, what, parameter): (&dyn Fn(&str), &str, &str),
+    (stage, what, parameter): super::branches::Report<'_>,
 ) -> Result<Choice, Failure> {
     let run = |n: usize| {
         let what = format!("{what} n = {n}");
