@@ -6,7 +6,7 @@ use super::{
     classify, lyapunov_exponents, simulate, stroboscopic, Classification, ClassifySettings,
     ForcedError, Lyapunov, LyapunovSettings, MotionKind, RunSettings, Section, Trajectory,
 };
-use crate::vector_field::VectorField;
+use crate::vector_field::Jacobian;
 
 /// The settings of the three steps.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -71,7 +71,7 @@ fn same_verdict(a: MotionKind, b: MotionKind) -> bool {
 /// One block: the record from `x0` at `t0` after `run.transient_periods`, the
 /// exponents on from its end, and the verdict, with `before` forcing periods
 /// integrated before `t0`.
-fn read<F: VectorField + ?Sized>(
+fn read<F: Jacobian + ?Sized>(
     field: &F,
     x0: &[f64],
     t0: f64,
@@ -113,7 +113,7 @@ fn read<F: VectorField + ?Sized>(
 ///
 /// The blocks after the first need the exponents renormalized once per forcing
 /// period (`lyapunov.interval == period`), so that they end on the forcing's phase.
-pub fn analyse<F: VectorField + ?Sized>(
+pub fn analyse<F: Jacobian + ?Sized>(
     field: &F,
     x0: &[f64],
     period: f64,
