@@ -7,6 +7,7 @@
 //! Hopf points, folds, period doublings and torus bifurcations, and time integration.
 
 pub mod arclength;
+pub mod codim2;
 pub mod convergence;
 pub mod equilibrium;
 pub mod family;

@@ -1,0 +1,66 @@
+//! Small dense complex linear algebra for the normal-form reduction: solves,
+//! the Hermitian inner product, and the eigenpair nearest the imaginary axis.
+
+use faer::linalg::solvers::Solve;
+use faer::{c64, Mat};
+
+use super::Codim2Error;
+
+/// `<p, q> = sum conj(p_i) q_i`, linear in the second argument (Kuznetsov's
+/// convention).
+pub(crate) fn inner(p: &[c64], q: &[c64]) -> c64 {
+    p.iter().zip(q).map(|(a, b)| a.conj() * b).sum()
+}
+
+/// The solution of `a x = b`; fails when `a` is singular to working precision
+/// (smallest over largest pivot below `1e-13`).
+pub(crate) fn solve(a: &Mat<c64>, b: &[c64], what: &'static str) -> Result<Vec<c64>, Codim2Error> {
+    let n = a.nrows();
+    let lu = a.partial_piv_lu();
+    let u = lu.U();
+    let (mut lo, mut hi) = (f64::INFINITY, 0.0_f64);
+    for i in 0..n {
+        let d = u[(i, i)].norm();
+        lo = lo.min(d);
+        hi = hi.max(d);
+    }
+    if !(hi > 0.0 && lo / hi > 1e-13) {
+        return Err(Codim2Error::Singular { what });
+    }
+    let rhs = Mat::from_fn(n, 1, |i, _| b[i]);
+    let x = lu.solve(&rhs);
+    Ok((0..n).map(|i| x[(i, 0)]).collect())
+}
+
+/// The real matrix `a` as a complex one, minus `shift` on the diagonal.
+pub(crate) fn shifted(a: &Mat<f64>, shift: c64) -> Mat<c64> {
+    Mat::from_fn(a.nrows(), a.ncols(), |i, j| {
+        let d = if i == j { shift } else { c64::new(0.0, 0.0) };
+        c64::new(a[(i, j)], 0.0) - d
+    })
+}
+
+/// The eigenvalue of `a` with positive imaginary part nearest the imaginary axis,
+/// and its eigenvector.
+pub(crate) fn critical_pair(a: &Mat<f64>) -> Result<(c64, Vec<c64>), Codim2Error> {
+    let evd = a.eigen().map_err(|_| Codim2Error::Eigen)?;
+    let (s, u) = (evd.S(), evd.U());
+    let n = a.nrows();
+    let scale = (0..n).map(|k| s[k].norm()).fold(0.0, f64::max);
+    let k = (0..n)
+        .filter(|&k| s[k].im > 1e-8 * scale)
+        .min_by(|&i, &j| s[i].re.abs().total_cmp(&s[j].re.abs()))
+        .ok_or(Codim2Error::NoComplexPair)?;
+    Ok((s[k], (0..n).map(|i| u[(i, k)]).collect()))
+}
+
+/// The eigenvector of `a` for the eigenvalue nearest `target`.
+pub(crate) fn eigenvector_near(a: &Mat<f64>, target: c64) -> Result<Vec<c64>, Codim2Error> {
+    let evd = a.eigen().map_err(|_| Codim2Error::Eigen)?;
+    let (s, u) = (evd.S(), evd.U());
+    let n = a.nrows();
+    let k = (0..n)
+        .min_by(|&i, &j| (s[i] - target).norm().total_cmp(&(s[j] - target).norm()))
+        .ok_or(Codim2Error::NoComplexPair)?;
+    Ok((0..n).map(|i| u[(i, k)]).collect())
+}
