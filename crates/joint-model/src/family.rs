@@ -4,6 +4,7 @@
 use std::fmt;
 use std::str::FromStr;
 
+use continuation::codim2::TwoParameterFamily;
 use continuation::family::{FamilyError, SystemFamily};
 use continuation::polynomial::PolynomialSystem;
 use serde::{Deserialize, Serialize};
@@ -176,5 +177,36 @@ impl SystemFamily for JointFamily {
             lambda,
             message: e.to_string(),
         })
+    }
+}
+
+/// The 2-DOF traveling joint with two parameters varied: the plane in which a
+/// boundary (a Hopf curve, a fold-of-cycles curve) is followed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JointFamily2 {
+    /// The parameters held fixed.
+    pub base: NormalizedParams,
+    /// The first (tracked) parameter.
+    pub first: Parameter,
+    /// The second parameter.
+    pub second: Parameter,
+    /// The form of the equations.
+    pub coordinates: Coordinates,
+}
+
+impl JointFamily2 {
+    /// The one-parameter family along `first` with `second` held at `value`.
+    pub fn line(&self, value: f64) -> JointFamily {
+        JointFamily {
+            base: self.second.set(self.base, value),
+            parameter: self.first,
+            coordinates: self.coordinates,
+        }
+    }
+}
+
+impl TwoParameterFamily for JointFamily2 {
+    fn system(&self, first: f64, second: f64) -> Result<PolynomialSystem, FamilyError> {
+        self.line(second).system(first)
     }
 }
