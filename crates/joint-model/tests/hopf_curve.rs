@@ -1,0 +1,309 @@
+//! The Hopf curve of the traveling joint (reference set) in the (xc, yc) plane,
+//! started from a Hopf point of the 1-D study along xc at yc = 2, against
+//! independent computations: the Routh-Hurwitz determinant of (43) from
+//! joint-model's characteristic polynomial (41) along the whole curve, 1-D studies
+//! at lines that were not the start (their Hopf points lie on the curve, and the
+//! curve crosses those lines nowhere else), and a line below the curve's lowest
+//! point, where a 1-D study finds no Hopf point.
+
+use std::sync::OnceLock;
+
+use continuation::arclength::{Point, Settings, Tracker};
+use continuation::codim2::{
+    first_lyapunov_coefficient, HopfCurve, HopfCurvePoint, TwoParameterFamily,
+};
+use continuation::equilibrium::{equilibrium_branch, EquilibriumSettings, HopfPoint};
+use continuation::family::SystemFamily;
+use continuation::periodic::{branch_from_hopf, FloquetMethod, PeriodicSettings, PhaseCondition};
+use joint_model::family::{Coordinates, JointFamily2, Parameter};
+use joint_model::{FixedPoint, Linearization, NormalizedParams};
+
+/// The window of the map: xc in [-3, 0], yc in [1.2, 3.2].
+const XC: (f64, f64) = (-3.0, 0.0);
+const YC: (f64, f64) = (1.2, 3.2);
+
+fn plane() -> JointFamily2 {
+    JointFamily2 {
+        base: NormalizedParams::reference(),
+        first: Parameter::Xc,
+        second: Parameter::Yc,
+        coordinates: Coordinates::Absolute,
+    }
+}
+
+fn ro() -> f64 {
+    NormalizedParams::reference().ro
+}
+
+/// The Hopf points of the 1-D study along xc over the window at `yc`.
+fn line_study(yc: f64) -> Vec<HopfPoint> {
+    let x0 = FixedPoint::solve(&NormalizedParams::reference().with_tool(XC.0, yc))
+        .unwrap()
+        .z;
+    let settings = EquilibriumSettings {
+        arclength: Settings {
+            max_step: 0.02,
+            ..Settings::default()
+        },
+        lambda_min: XC.0,
+        lambda_max: XC.1,
+        max_points: 2000,
+        scale: ro(),
+        lambda_tolerance: 1e-11,
+    };
+    equilibrium_branch(&plane().line(yc), &x0, XC.0, true, &settings)
+        .unwrap()
+        .hopf
+}
+
+/// The lines of yc at which the curve's crossings are located (none of them is
+/// the start, yc = 2).
+const LINES: [f64; 3] = [1.75, 2.5, 3.0];
+
+/// The curve walked both ways from the first Hopf point at yc = 2 to the window's
+/// edge, with what was located on it.
+struct Curve {
+    /// Every accepted point, both walks.
+    points: Vec<HopfCurvePoint>,
+    /// `(line, xc)` of every crossing of one of [`LINES`], located to 1e-12.
+    crossings: Vec<(f64, f64)>,
+    /// The points where the curve turns in yc (dyc/ds = 0), located.
+    turns: Vec<HopfCurvePoint>,
+    /// The generalized Hopf (Bautin) points: l1 = 0, located.
+    bautin: Vec<HopfCurvePoint>,
+}
+
+/// Bisection in the arclength step from `base` over `[0, h]` on the sign of
+/// `test` (which differs at the two ends).
+fn locate(
+    tracker: &mut Tracker<HopfCurve<'_, JointFamily2>>,
+    base: &Point,
+    h: f64,
+    test: impl Fn(&HopfCurvePoint) -> f64,
+) -> HopfCurvePoint {
+    let at = |tracker: &mut Tracker<HopfCurve<'_, JointFamily2>>, s: f64| {
+        let p = tracker.probe_from(base, s).unwrap();
+        tracker.problem_mut().point(&p)
+    };
+    let (mut lo, mut hi) = (0.0, h);
+    let sign_lo = test(&tracker.problem_mut().point(base)) > 0.0;
+    let mut last = at(tracker, hi);
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        let c = at(tracker, mid);
+        if (test(&c) > 0.0) == sign_lo {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+        last = c;
+        if hi - lo < 1e-13 {
+            break;
+        }
+    }
+    last
+}
+
+/// l1 at a curve point (the Bautin test function).
+fn plane_l1(plane: &JointFamily2, c: &HopfCurvePoint) -> f64 {
+    let sys = plane.system(c.first, c.second).unwrap();
+    first_lyapunov_coefficient(&sys, &c.rest).unwrap().l1
+}
+
+fn curve() -> &'static Curve {
+    static CURVE: OnceLock<Curve> = OnceLock::new();
+    CURVE.get_or_init(|| {
+        let plane = plane();
+        let start = line_study(2.0);
+        assert_eq!(start.len(), 2, "{start:?}");
+        let mut curve = Curve {
+            points: Vec::new(),
+            crossings: Vec::new(),
+            turns: Vec::new(),
+            bautin: Vec::new(),
+        };
+        for up in [false, true] {
+            let (problem, x0, xc0) = HopfCurve::start(&plane, &start[0], 2.0, ro());
+            let direction = problem.direction(up);
+            let settings = Settings {
+                initial_step: 0.01,
+                max_step: 0.05,
+                ..Settings::default()
+            };
+            let mut tracker = Tracker::start(problem, settings, &x0, xc0, &direction).unwrap();
+            let mut previous = tracker.current().clone();
+            let mut before = tracker.problem_mut().point(&previous);
+            let mut l1_before = tracker.problem_mut().tests(&before).unwrap().lyapunov.l1;
+            curve.points.push(before.clone());
+            for _ in 0..3000 {
+                let p = tracker.step().unwrap().clone();
+                let c = tracker.problem_mut().point(&p);
+                let l1 = tracker.problem_mut().tests(&c).unwrap().lyapunov.l1;
+                for line in LINES {
+                    if (before.second - line) * (c.second - line) < 0.0 {
+                        let x = locate(&mut tracker, &previous, p.step, |q| q.second - line);
+                        curve.crossings.push((line, x.first));
+                    }
+                }
+                if before.turning[1] * c.turning[1] < 0.0 {
+                    let t = locate(&mut tracker, &previous, p.step, |q| q.turning[1]);
+                    curve.turns.push(t);
+                }
+                if l1_before * l1 < 0.0 {
+                    let b = locate(&mut tracker, &previous, p.step, |q| plane_l1(&plane, q));
+                    curve.bautin.push(b);
+                }
+                let inside = (XC.0..=XC.1).contains(&c.first) && (YC.0..=YC.1).contains(&c.second);
+                curve.points.push(c.clone());
+                (previous, before, l1_before) = (p, c, l1);
+                if !inside {
+                    break;
+                }
+            }
+        }
+        curve
+    })
+}
+
+#[test]
+fn routh_hurwitz_vanishes_along_the_curve() {
+    let curve = curve();
+    for c in &curve.points {
+        let lin =
+            Linearization::at(&NormalizedParams::reference().with_tool(c.first, c.second)).unwrap();
+        let [a0, a1, a2, a3] = lin.characteristic();
+        let hurwitz = a1 * a2 * a3 - a0 * a3 * a3 - a1 * a1;
+        assert!(
+            hurwitz.abs() < 1e-9 * (a1 * a2 * a3),
+            "({}, {}): {hurwitz:e}",
+            c.first,
+            c.second
+        );
+        // And it is the Hopf pair: the coefficients stay positive.
+        assert!([a0, a1, a2, a3].iter().all(|&a| a > 0.0));
+    }
+    assert!(curve.points.len() > 20, "{} points", curve.points.len());
+}
+
+#[test]
+fn line_studies_find_their_hopf_points_on_the_curve() {
+    let curve = curve();
+    for line in LINES {
+        let study = line_study(line);
+        let on_curve: Vec<f64> = curve
+            .crossings
+            .iter()
+            .filter(|c| c.0 == line)
+            .map(|c| c.1)
+            .collect();
+        assert_eq!(
+            study.len(),
+            on_curve.len(),
+            "yc {line}: {study:?} vs {on_curve:?}"
+        );
+        for h in &study {
+            let nearest = on_curve
+                .iter()
+                .map(|x| (x - h.lambda).abs())
+                .fold(f64::INFINITY, f64::min);
+            assert!(
+                nearest < 1e-6,
+                "yc {line}: xc {} off the curve by {nearest:e}",
+                h.lambda
+            );
+        }
+    }
+}
+
+#[test]
+fn no_hopf_point_below_the_lowest_point_of_the_curve() {
+    let curve = curve();
+    let lowest = curve
+        .turns
+        .iter()
+        .map(|t| t.second)
+        .fold(f64::INFINITY, f64::min);
+    let min_point = curve
+        .points
+        .iter()
+        .map(|c| c.second)
+        .fold(f64::INFINITY, f64::min);
+    assert!(
+        lowest.is_finite() && (lowest - min_point).abs() < 1e-3,
+        "{lowest} {min_point}"
+    );
+    assert!(lowest > 1.5, "{lowest}");
+    assert!(line_study(1.5).is_empty());
+}
+
+/// Whether the cycles born at `hopf` (a Hopf point of the line at `yc`) are
+/// stable, read from the harmonic-balance branch started there (Hill multipliers
+/// at its sixth point, amplitude ~0.05 ro).
+fn hb_cycles_stable(yc: f64, hopf: &HopfPoint) -> bool {
+    let family = JointFamily2 {
+        coordinates: Coordinates::Relative,
+        ..plane()
+    }
+    .line(yc);
+    let settings = PeriodicSettings {
+        harmonics: 5,
+        scale: ro(),
+        phase: PhaseCondition::FirstSine,
+        floquet: FloquetMethod::Hill,
+        arclength: Settings {
+            initial_step: 0.002,
+            max_step: 0.005,
+            ..Settings::default()
+        },
+        lambda_min: XC.0,
+        lambda_max: XC.1,
+        max_points: 8,
+        start_amplitude: 0.01,
+        lambda_tolerance: 1e-8,
+    };
+    let relative = HopfPoint {
+        x: vec![0.0; 2],
+        ..hopf.clone()
+    };
+    let branch = branch_from_hopf(&family, &relative, &settings).unwrap();
+    branch.points[5].stable
+}
+
+#[test]
+fn a_bautin_point_separates_sub_and_supercritical_hopf_points() {
+    let curve = curve();
+    let plane = plane();
+    assert_eq!(curve.bautin.len(), 1, "{:?}", curve.bautin);
+    let b = &curve.bautin[0];
+    let typical = curve
+        .points
+        .iter()
+        .map(|c| plane_l1(&plane, c).abs())
+        .fold(0.0, f64::max);
+    assert!(plane_l1(&plane, b).abs() < 1e-6 * typical);
+    // Just above the curve's lowest point: a codimension-two point of the window.
+    assert!(
+        b.second > curve.turns[0].second && b.second < 1.75,
+        "{}",
+        b.second
+    );
+    // On lines above it, the two Hopf points have opposite criticality, each
+    // confirmed by the stability of the harmonic-balance cycles born there.
+    for line in [1.75, 2.5] {
+        let study = line_study(line);
+        let mut supercritical = Vec::new();
+        for h in &study {
+            let sys = plane.line(line).system(h.lambda).unwrap();
+            let l1 = first_lyapunov_coefficient(&sys, &h.x).unwrap().l1;
+            assert_eq!(
+                hb_cycles_stable(line, h),
+                l1 < 0.0,
+                "yc {line} xc {}",
+                h.lambda
+            );
+            supercritical.push(l1 < 0.0);
+        }
+        assert_eq!(supercritical.len(), 2);
+        assert_ne!(supercritical[0], supercritical[1], "yc {line}");
+    }
+}
