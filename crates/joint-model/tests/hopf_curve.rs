@@ -6,55 +6,18 @@
 //! curve crosses those lines nowhere else), and a line below the curve's lowest
 //! point, where a 1-D study finds no Hopf point.
 
+mod plane;
+
 use std::sync::OnceLock;
 
 use continuation::arclength::{Point, Settings, Tracker};
 use continuation::codim2::{
     first_lyapunov_coefficient, HopfCurve, HopfCurvePoint, TwoParameterFamily,
 };
-use continuation::equilibrium::{equilibrium_branch, EquilibriumSettings, HopfPoint};
 use continuation::family::SystemFamily;
-use continuation::periodic::{branch_from_hopf, FloquetMethod, PeriodicSettings, PhaseCondition};
-use joint_model::family::{Coordinates, JointFamily2, Parameter};
-use joint_model::{FixedPoint, Linearization, NormalizedParams};
-
-/// The window of the map: xc in [-3, 0], yc in [1.2, 3.2].
-const XC: (f64, f64) = (-3.0, 0.0);
-const YC: (f64, f64) = (1.2, 3.2);
-
-fn plane() -> JointFamily2 {
-    JointFamily2 {
-        base: NormalizedParams::reference(),
-        first: Parameter::Xc,
-        second: Parameter::Yc,
-        coordinates: Coordinates::Absolute,
-    }
-}
-
-fn ro() -> f64 {
-    NormalizedParams::reference().ro
-}
-
-/// The Hopf points of the 1-D study along xc over the window at `yc`.
-fn line_study(yc: f64) -> Vec<HopfPoint> {
-    let x0 = FixedPoint::solve(&NormalizedParams::reference().with_tool(XC.0, yc))
-        .unwrap()
-        .z;
-    let settings = EquilibriumSettings {
-        arclength: Settings {
-            max_step: 0.02,
-            ..Settings::default()
-        },
-        lambda_min: XC.0,
-        lambda_max: XC.1,
-        max_points: 2000,
-        scale: ro(),
-        lambda_tolerance: 1e-11,
-    };
-    equilibrium_branch(&plane().line(yc), &x0, XC.0, true, &settings)
-        .unwrap()
-        .hopf
-}
+use joint_model::family::JointFamily2;
+use joint_model::{Linearization, NormalizedParams};
+use plane::{hb_cycles_stable, line_study, plane, ro, XC, YC};
 
 /// The lines of yc at which the curve's crossings are located (none of them is
 /// the start, yc = 2).
@@ -234,39 +197,6 @@ fn no_hopf_point_below_the_lowest_point_of_the_curve() {
     );
     assert!(lowest > 1.5, "{lowest}");
     assert!(line_study(1.5).is_empty());
-}
-
-/// Whether the cycles born at `hopf` (a Hopf point of the line at `yc`) are
-/// stable, read from the harmonic-balance branch started there (Hill multipliers
-/// at its sixth point, amplitude ~0.05 ro).
-fn hb_cycles_stable(yc: f64, hopf: &HopfPoint) -> bool {
-    let family = JointFamily2 {
-        coordinates: Coordinates::Relative,
-        ..plane()
-    }
-    .line(yc);
-    let settings = PeriodicSettings {
-        harmonics: 5,
-        scale: ro(),
-        phase: PhaseCondition::FirstSine,
-        floquet: FloquetMethod::Hill,
-        arclength: Settings {
-            initial_step: 0.002,
-            max_step: 0.005,
-            ..Settings::default()
-        },
-        lambda_min: XC.0,
-        lambda_max: XC.1,
-        max_points: 8,
-        start_amplitude: 0.01,
-        lambda_tolerance: 1e-8,
-    };
-    let relative = HopfPoint {
-        x: vec![0.0; 2],
-        ..hopf.clone()
-    };
-    let branch = branch_from_hopf(&family, &relative, &settings).unwrap();
-    branch.points[5].stable
 }
 
 #[test]

@@ -23,6 +23,9 @@ pub enum Codim2Error {
         /// Which matrix.
         what: &'static str,
     },
+    /// The extended system cannot be set up at the starting point.
+    #[error("cannot start the curve: {0}")]
+    Start(String),
     /// The model failed at the parameters.
     #[error(transparent)]
     Family(#[from] FamilyError),

@@ -16,6 +16,7 @@
 use faer::{c64, MatMut};
 
 use super::lyapunov::{first_lyapunov_coefficient, FirstLyapunov};
+use super::numeric::linearize_by_differences;
 use super::{Codim2Error, TwoParameterFamily};
 use crate::arclength::{Point, Problem, ProblemError};
 use crate::equilibrium::HopfPoint;
@@ -28,8 +29,6 @@ pub struct HopfCurve<'a, F: TwoParameterFamily + ?Sized> {
     scale: f64,
     /// The normalization vector `c` (`<c, phi> = 1`).
     reference: Vec<c64>,
-    plus: Vec<f64>,
-    minus: Vec<f64>,
 }
 
 /// One point of a Hopf curve in physical terms.
@@ -86,8 +85,6 @@ impl<'a, F: TwoParameterFamily + ?Sized> HopfCurve<'a, F> {
             dofs: n,
             scale,
             reference,
-            plus: vec![0.0; 3 * n + 2],
-            minus: vec![0.0; 3 * n + 2],
         };
         (problem, x, hopf.lambda)
     }
@@ -215,44 +212,9 @@ impl<F: TwoParameterFamily + ?Sized> Problem for HopfCurve<'_, F> {
         x: &[f64],
         first: f64,
         r: &mut [f64],
-        mut jx: MatMut<'_, f64>,
+        jx: MatMut<'_, f64>,
         jl: &mut [f64],
     ) -> Result<(), ProblemError> {
-        self.evaluate(x, first, r)?;
-        let (mut plus, mut minus) = (
-            std::mem::take(&mut self.plus),
-            std::mem::take(&mut self.minus),
-        );
-        let result = (|| {
-            let mut y = x.to_vec();
-            for j in 0..=x.len() {
-                let base = if j < x.len() { x[j] } else { first };
-                let h = 1e-7 * (1.0 + base.abs());
-                let (yp, lp, ym, lm) = if j < x.len() {
-                    y[j] = base + h;
-                    let up = (y.clone(), first);
-                    y[j] = base - h;
-                    let down = (y.clone(), first);
-                    y[j] = base;
-                    (up.0, up.1, down.0, down.1)
-                } else {
-                    (y.clone(), first + h, y.clone(), first - h)
-                };
-                self.evaluate(&yp, lp, &mut plus)?;
-                self.evaluate(&ym, lm, &mut minus)?;
-                for i in 0..x.len() {
-                    let d = (plus[i] - minus[i]) / (2.0 * h);
-                    if j < x.len() {
-                        jx[(i, j)] = d;
-                    } else {
-                        jl[i] = d;
-                    }
-                }
-            }
-            Ok(())
-        })();
-        self.plus = plus;
-        self.minus = minus;
-        result
+        linearize_by_differences(self, x, first, r, jx, jl)
     }
 }

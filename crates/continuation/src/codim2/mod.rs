@@ -8,12 +8,14 @@
 //! Kuznetsov, *Elements of Applied Bifurcation Theory* (3rd ed., sections 3.5, 5.4
 //! and 10.2), is the reference for the formulas and their conventions.
 
+mod cycle_fold_curve;
 mod error;
 mod expansion;
 mod hopf_curve;
 mod lyapunov;
 mod numeric;
 
+pub use cycle_fold_curve::{CycleFoldCurve, CycleFoldPoint};
 pub use error::Codim2Error;
 pub use expansion::{LocalExpansion, PolynomialExpansion};
 pub use hopf_curve::{HopfCurve, HopfCurvePoint, HopfCurveTests};

@@ -2,7 +2,9 @@
 //! the Hermitian inner product, and the eigenpair nearest the imaginary axis.
 
 use faer::linalg::solvers::Solve;
-use faer::{c64, Mat};
+use faer::{c64, Mat, MatMut};
+
+use crate::arclength::{Problem, ProblemError};
 
 use super::Codim2Error;
 
@@ -63,4 +65,43 @@ pub(crate) fn eigenvector_near(a: &Mat<f64>, target: c64) -> Result<Vec<c64>, Co
         .min_by(|&i, &j| (s[i] - target).norm().total_cmp(&(s[j] - target).norm()))
         .ok_or(Codim2Error::NoComplexPair)?;
     Ok((0..n).map(|i| u[(i, k)]).collect())
+}
+
+/// `dR/dx` and `dR/dlambda` of `problem` at `(x, lambda)` by central differences
+/// (relative step `1e-7`), and `R` itself into `r`: for extended systems whose
+/// model is rebuilt at every parameter value, where no closed form is at hand.
+pub(crate) fn linearize_by_differences<P: Problem + ?Sized>(
+    problem: &mut P,
+    x: &[f64],
+    lambda: f64,
+    r: &mut [f64],
+    mut jx: MatMut<'_, f64>,
+    jl: &mut [f64],
+) -> Result<(), ProblemError> {
+    problem.residual(x, lambda, r)?;
+    let n = x.len();
+    let (mut plus, mut minus, mut y) = (vec![0.0; n], vec![0.0; n], x.to_vec());
+    for j in 0..=n {
+        let base = if j < n { x[j] } else { lambda };
+        let h = 1e-7 * (1.0 + base.abs());
+        if j < n {
+            y[j] = base + h;
+            problem.residual(&y, lambda, &mut plus)?;
+            y[j] = base - h;
+            problem.residual(&y, lambda, &mut minus)?;
+            y[j] = base;
+        } else {
+            problem.residual(&y, lambda + h, &mut plus)?;
+            problem.residual(&y, lambda - h, &mut minus)?;
+        }
+        for i in 0..n {
+            let d = (plus[i] - minus[i]) / (2.0 * h);
+            if j < n {
+                jx[(i, j)] = d;
+            } else {
+                jl[i] = d;
+            }
+        }
+    }
+    Ok(())
 }

@@ -1,0 +1,96 @@
+//! The (xc, yc) plane of the reference set, shared by the two-parameter tests:
+//! the window, the two-parameter family, and 1-D studies along xc at one yc.
+
+#![allow(dead_code)]
+
+use continuation::arclength::Settings;
+use continuation::equilibrium::{equilibrium_branch, EquilibriumSettings, HopfPoint};
+use continuation::periodic::{
+    branch_from_hopf, FloquetMethod, PeriodicBranch, PeriodicSettings, PhaseCondition,
+};
+use joint_model::family::{Coordinates, JointFamily2, Parameter};
+use joint_model::{FixedPoint, NormalizedParams};
+
+/// Harmonics of every cycle in these tests (the paper's n = 5).
+pub const HARMONICS: usize = 5;
+
+/// The window of the map: xc in [-3, 0], yc in [1.2, 3.2].
+pub const XC: (f64, f64) = (-3.0, 0.0);
+pub const YC: (f64, f64) = (1.2, 3.2);
+
+pub fn plane() -> JointFamily2 {
+    JointFamily2 {
+        base: NormalizedParams::reference(),
+        first: Parameter::Xc,
+        second: Parameter::Yc,
+        coordinates: Coordinates::Absolute,
+    }
+}
+
+pub fn ro() -> f64 {
+    NormalizedParams::reference().ro
+}
+
+/// The Hopf points of the 1-D study along xc over the window at `yc`.
+pub fn line_study(yc: f64) -> Vec<HopfPoint> {
+    let x0 = FixedPoint::solve(&NormalizedParams::reference().with_tool(XC.0, yc))
+        .unwrap()
+        .z;
+    let settings = EquilibriumSettings {
+        arclength: Settings {
+            max_step: 0.02,
+            ..Settings::default()
+        },
+        lambda_min: XC.0,
+        lambda_max: XC.1,
+        max_points: 2000,
+        scale: ro(),
+        lambda_tolerance: 1e-11,
+    };
+    equilibrium_branch(&plane().line(yc), &x0, XC.0, true, &settings)
+        .unwrap()
+        .hopf
+}
+
+/// Whether the cycles born at `hopf` (a Hopf point of the line at `yc`) are
+/// stable, read from the harmonic-balance branch started there (Hill multipliers
+/// at its sixth point, amplitude ~0.05 ro).
+pub fn hb_cycles_stable(yc: f64, hopf: &HopfPoint) -> bool {
+    hb_branch(yc, hopf, 8, (0.002, 0.005)).points[5].stable
+}
+
+/// The cycle branch (n = 5, Hill multipliers) born at `hopf` on the line at `yc`,
+/// up to `max_points` points, with the initial and largest arclength steps.
+pub fn hb_branch(
+    yc: f64,
+    hopf: &HopfPoint,
+    max_points: usize,
+    steps: (f64, f64),
+) -> PeriodicBranch {
+    let family = JointFamily2 {
+        coordinates: Coordinates::Relative,
+        ..plane()
+    }
+    .line(yc);
+    let settings = PeriodicSettings {
+        harmonics: HARMONICS,
+        scale: ro(),
+        phase: PhaseCondition::FirstSine,
+        floquet: FloquetMethod::Hill,
+        arclength: Settings {
+            initial_step: steps.0,
+            max_step: steps.1,
+            ..Settings::default()
+        },
+        lambda_min: XC.0,
+        lambda_max: XC.1,
+        max_points,
+        start_amplitude: 0.01,
+        lambda_tolerance: 1e-11,
+    };
+    let relative = HopfPoint {
+        x: vec![0.0; 2],
+        ..hopf.clone()
+    };
+    branch_from_hopf(&family, &relative, &settings).unwrap()
+}
