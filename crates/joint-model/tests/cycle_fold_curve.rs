@@ -2,16 +2,20 @@
 //! plane, started from the fold of the cycle branch born at the subcritical Hopf
 //! point of the line yc = 2, against 1-D studies at other lines: the folds their
 //! cycle branches locate lie on the curve within 1e-6 in xc (same harmonics).
+//! (That curve runs from the bottom of the window, below the Hopf curve's lowest
+//! point, to its top.) And a second fold curve, of small cycles, that ends on the
+//! Hopf curve at its Bautin point.
 
 mod plane;
 
-use continuation::arclength::{Point, Settings, Tracker};
+use continuation::arclength::{Settings, Tracker};
 use continuation::codim2::{first_lyapunov_coefficient, CycleFoldCurve, CycleFoldPoint};
 use continuation::equilibrium::HopfPoint;
 use continuation::family::SystemFamily;
 use continuation::periodic::SpecialKind;
 use joint_model::family::{Coordinates, JointFamily2};
-use plane::{hb_branch, line_study, plane, ro, HARMONICS, XC, YC};
+use joint_model::{FixedPoint, Linearization, NormalizedParams};
+use plane::{hb_branch, line_study, locate, plane, ro, HARMONICS, XC, YC};
 
 /// The lines where the curve's crossings are compared with 1-D studies.
 const LINES: [f64; 2] = [1.75, 2.5];
@@ -23,14 +27,17 @@ fn relative() -> JointFamily2 {
     }
 }
 
+/// l1 at the Hopf point `h` of the line at `yc`.
+fn l1_at(yc: f64, h: &HopfPoint) -> f64 {
+    let sys = plane().line(yc).system(h.lambda).unwrap();
+    first_lyapunov_coefficient(&sys, &h.x).unwrap().l1
+}
+
 /// The subcritical Hopf point of the line at `yc` (l1 > 0).
 fn subcritical(yc: f64) -> HopfPoint {
     line_study(yc)
         .into_iter()
-        .find(|h| {
-            let sys = plane().line(yc).system(h.lambda).unwrap();
-            first_lyapunov_coefficient(&sys, &h.x).unwrap().l1 > 0.0
-        })
+        .find(|h| l1_at(yc, h) > 0.0)
         .expect("a subcritical Hopf point")
 }
 
@@ -42,32 +49,6 @@ fn line_folds(yc: f64) -> Vec<continuation::periodic::CyclePoint> {
         .filter(|s| s.kind == SpecialKind::Fold)
         .filter_map(|s| s.point)
         .collect()
-}
-
-fn locate(
-    tracker: &mut Tracker<CycleFoldCurve<'_, JointFamily2>>,
-    base: &Point,
-    h: f64,
-    test: impl Fn(&CycleFoldPoint) -> f64,
-) -> CycleFoldPoint {
-    let (mut lo, mut hi) = (0.0, h);
-    let sign_lo = test(&tracker.problem_mut().point(base)) > 0.0;
-    let mut last = tracker.problem_mut().point(base);
-    for _ in 0..60 {
-        let mid = 0.5 * (lo + hi);
-        let p = tracker.probe_from(base, mid).unwrap();
-        let c = tracker.problem_mut().point(&p);
-        if (test(&c) > 0.0) == sign_lo {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-        last = c;
-        if hi - lo < 1e-13 {
-            break;
-        }
-    }
-    last
 }
 
 #[test]
@@ -89,27 +70,19 @@ fn line_studies_find_their_cycle_folds_on_the_curve() {
         let mut previous = tracker.current().clone();
         let mut before = tracker.problem_mut().point(&previous);
         for _ in 0..2000 {
-            let Ok(p) = tracker.step().cloned() else {
-                eprintln!(
-                    "stopped at {:?}",
-                    (before.first, before.second, before.amplitude / ro())
-                );
-                break;
-            };
+            let p = tracker.step().cloned().unwrap();
             let c = tracker.problem_mut().point(&p);
             for line in LINES {
                 if (before.second - line) * (c.second - line) < 0.0 {
-                    let x = locate(&mut tracker, &previous, p.step, |q| q.second - line);
+                    let x = locate(&mut tracker, &previous, p.step, |q: &CycleFoldPoint| {
+                        q.second - line
+                    });
                     crossings.push((line, x.first));
                 }
             }
             let inside = (XC.0..=XC.1).contains(&c.first) && (YC.0..=YC.1).contains(&c.second);
             (previous, before) = (p, c);
-            if !inside || before.amplitude < 1e-3 * ro() {
-                eprintln!(
-                    "end at {:?}",
-                    (before.first, before.second, before.amplitude / ro())
-                );
+            if !inside {
                 break;
             }
         }
@@ -126,5 +99,67 @@ fn line_studies_find_their_cycle_folds_on_the_curve() {
                 "yc {line}: curve at xc {xc}, 1-D folds {found:?}"
             );
         }
+        // The curve crosses every line.
+        assert!(crossings.iter().any(|c| c.0 == line), "yc {line}");
     }
+}
+
+/// The real part of the critical pair of joint-model's linearization.
+fn critical_real_part(xc: f64, yc: f64) -> f64 {
+    Linearization::at(&NormalizedParams::reference().with_tool(xc, yc))
+        .unwrap()
+        .eigenvalues()
+        .into_iter()
+        .filter(|l| l.im > 0.0)
+        .min_by(|a, b| a.re.abs().total_cmp(&b.re.abs()))
+        .unwrap()
+        .re
+}
+
+/// The small cycles of the Hopf point with the smaller |l1| at yc = 1.65 (just
+/// above the curve's Bautin point) turn at a fold; the fold curve through it,
+/// followed down, shrinks to zero amplitude on the Hopf curve where l1 = 0.
+#[test]
+fn the_small_fold_curve_ends_at_a_bautin_point() {
+    let yc = 1.65;
+    let near_bautin = line_study(yc)
+        .into_iter()
+        .min_by(|a, b| l1_at(yc, a).abs().total_cmp(&l1_at(yc, b).abs()))
+        .unwrap();
+    let fold = hb_branch(yc, &near_bautin, 300, (0.001, 0.005))
+        .special
+        .into_iter()
+        .find(|s| s.kind == SpecialKind::Fold)
+        .and_then(|s| s.point)
+        .unwrap();
+    let family = relative();
+    let (problem, x0, xc0) = CycleFoldCurve::start(&family, &fold, yc, HARMONICS, ro()).unwrap();
+    let direction = problem.direction(false);
+    let settings = Settings {
+        initial_step: 0.01,
+        max_step: 0.05,
+        ..Settings::default()
+    };
+    let mut tracker = Tracker::start(problem, settings, &x0, xc0, &direction).unwrap();
+    let start = tracker.current().clone();
+    let mut end = tracker.problem_mut().point(&start);
+    for _ in 0..150 {
+        let p = tracker.step().cloned().unwrap();
+        end = tracker.problem_mut().point(&p);
+        if end.amplitude < 5e-3 * ro() {
+            break;
+        }
+    }
+    assert!(end.amplitude < 5e-3 * ro(), "{:?}", (end.first, end.second));
+    // On the Hopf curve (joint-model's eigenvalues) ...
+    let re = critical_real_part(end.first, end.second);
+    assert!(re.abs() < 1e-6, "{re:e}");
+    // ... where l1 vanishes: a Bautin point, below the start line.
+    let sys = plane().line(end.second).system(end.first).unwrap();
+    let rest = FixedPoint::solve(&NormalizedParams::reference().with_tool(end.first, end.second))
+        .unwrap()
+        .z;
+    let l1 = first_lyapunov_coefficient(&sys, &rest).unwrap().l1;
+    assert!(l1.abs() < 1e-2 * l1_at(yc, &near_bautin).abs(), "{l1:e}");
+    assert!(end.second < yc && end.second > 1.5, "{}", end.second);
 }

@@ -10,14 +10,14 @@ mod plane;
 
 use std::sync::OnceLock;
 
-use continuation::arclength::{Point, Settings, Tracker};
+use continuation::arclength::{Settings, Tracker};
 use continuation::codim2::{
     first_lyapunov_coefficient, HopfCurve, HopfCurvePoint, TwoParameterFamily,
 };
 use continuation::family::SystemFamily;
 use joint_model::family::JointFamily2;
 use joint_model::{Linearization, NormalizedParams};
-use plane::{hb_cycles_stable, line_study, plane, ro, XC, YC};
+use plane::{hb_cycles_stable, line_study, locate, plane, ro, XC, YC};
 
 /// The lines of yc at which the curve's crossings are located (none of them is
 /// the start, yc = 2).
@@ -34,37 +34,6 @@ struct Curve {
     turns: Vec<HopfCurvePoint>,
     /// The generalized Hopf (Bautin) points: l1 = 0, located.
     bautin: Vec<HopfCurvePoint>,
-}
-
-/// Bisection in the arclength step from `base` over `[0, h]` on the sign of
-/// `test` (which differs at the two ends).
-fn locate(
-    tracker: &mut Tracker<HopfCurve<'_, JointFamily2>>,
-    base: &Point,
-    h: f64,
-    test: impl Fn(&HopfCurvePoint) -> f64,
-) -> HopfCurvePoint {
-    let at = |tracker: &mut Tracker<HopfCurve<'_, JointFamily2>>, s: f64| {
-        let p = tracker.probe_from(base, s).unwrap();
-        tracker.problem_mut().point(&p)
-    };
-    let (mut lo, mut hi) = (0.0, h);
-    let sign_lo = test(&tracker.problem_mut().point(base)) > 0.0;
-    let mut last = at(tracker, hi);
-    for _ in 0..60 {
-        let mid = 0.5 * (lo + hi);
-        let c = at(tracker, mid);
-        if (test(&c) > 0.0) == sign_lo {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-        last = c;
-        if hi - lo < 1e-13 {
-            break;
-        }
-    }
-    last
 }
 
 /// l1 at a curve point (the Bautin test function).
@@ -104,12 +73,16 @@ fn curve() -> &'static Curve {
                 let l1 = tracker.problem_mut().tests(&c).unwrap().lyapunov.l1;
                 for line in LINES {
                     if (before.second - line) * (c.second - line) < 0.0 {
-                        let x = locate(&mut tracker, &previous, p.step, |q| q.second - line);
+                        let x = locate(&mut tracker, &previous, p.step, |q: &HopfCurvePoint| {
+                            q.second - line
+                        });
                         curve.crossings.push((line, x.first));
                     }
                 }
                 if before.turning[1] * c.turning[1] < 0.0 {
-                    let t = locate(&mut tracker, &previous, p.step, |q| q.turning[1]);
+                    let t = locate(&mut tracker, &previous, p.step, |q: &HopfCurvePoint| {
+                        q.turning[1]
+                    });
                     curve.turns.push(t);
                 }
                 if l1_before * l1 < 0.0 {

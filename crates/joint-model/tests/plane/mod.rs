@@ -3,7 +3,8 @@
 
 #![allow(dead_code)]
 
-use continuation::arclength::Settings;
+use continuation::arclength::{Point, Problem, Settings, Tracker};
+use continuation::codim2::{CycleFoldCurve, CycleFoldPoint, HopfCurve, HopfCurvePoint};
 use continuation::equilibrium::{equilibrium_branch, EquilibriumSettings, HopfPoint};
 use continuation::periodic::{
     branch_from_hopf, FloquetMethod, PeriodicBranch, PeriodicSettings, PhaseCondition,
@@ -93,4 +94,54 @@ pub fn hb_branch(
         ..hopf.clone()
     };
     branch_from_hopf(&family, &relative, &settings).unwrap()
+}
+
+/// A curve problem whose tracker points read as curve points.
+pub trait CurvePoints: Problem {
+    /// The curve point type.
+    type Point;
+    /// The curve point of a tracker point.
+    fn curve_point(&self, p: &Point) -> Self::Point;
+}
+
+impl CurvePoints for HopfCurve<'_, JointFamily2> {
+    type Point = HopfCurvePoint;
+    fn curve_point(&self, p: &Point) -> HopfCurvePoint {
+        self.point(p)
+    }
+}
+
+impl CurvePoints for CycleFoldCurve<'_, JointFamily2> {
+    type Point = CycleFoldPoint;
+    fn curve_point(&self, p: &Point) -> CycleFoldPoint {
+        self.point(p)
+    }
+}
+
+/// Bisection in the arclength step from `base` over `[0, h]` on the sign of
+/// `test` (which differs at the two ends), to a bracket of 1e-13.
+pub fn locate<P: CurvePoints>(
+    tracker: &mut Tracker<P>,
+    base: &Point,
+    h: f64,
+    test: impl Fn(&P::Point) -> f64,
+) -> P::Point {
+    let (mut lo, mut hi) = (0.0, h);
+    let sign_lo = test(&tracker.problem_mut().curve_point(base)) > 0.0;
+    let mut last = tracker.problem_mut().curve_point(base);
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        let p = tracker.probe_from(base, mid).unwrap();
+        let c = tracker.problem_mut().curve_point(&p);
+        if (test(&c) > 0.0) == sign_lo {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+        last = c;
+        if hi - lo < 1e-13 {
+            break;
+        }
+    }
+    last
 }
