@@ -12,7 +12,7 @@ use std::sync::OnceLock;
 
 use continuation::arclength::{Settings, Tracker};
 use continuation::codim2::{
-    first_lyapunov_coefficient, HopfCurve, HopfCurvePoint, TwoParameterFamily,
+    first_lyapunov_coefficient, HopfCurve, HopfCurvePoint, HopfCurveTests, TwoParameterFamily,
 };
 use continuation::family::SystemFamily;
 use joint_model::family::JointFamily2;
@@ -28,6 +28,8 @@ const LINES: [f64; 3] = [1.75, 2.5, 3.0];
 struct Curve {
     /// Every accepted point, both walks.
     points: Vec<HopfCurvePoint>,
+    /// The test functions at each point.
+    tests: Vec<HopfCurveTests>,
     /// `(line, xc)` of every crossing of one of [`LINES`], located to 1e-12.
     crossings: Vec<(f64, f64)>,
     /// The points where the curve turns in yc (dyc/ds = 0), located.
@@ -50,6 +52,7 @@ fn curve() -> &'static Curve {
         assert_eq!(start.len(), 2, "{start:?}");
         let mut curve = Curve {
             points: Vec::new(),
+            tests: Vec::new(),
             crossings: Vec::new(),
             turns: Vec::new(),
             bautin: Vec::new(),
@@ -65,12 +68,16 @@ fn curve() -> &'static Curve {
             let mut tracker = Tracker::start(problem, settings, &x0, xc0, &direction).unwrap();
             let mut previous = tracker.current().clone();
             let mut before = tracker.problem_mut().point(&previous);
-            let mut l1_before = tracker.problem_mut().tests(&before).unwrap().lyapunov.l1;
+            let first = tracker.problem_mut().tests(&before).unwrap();
+            let mut l1_before = first.lyapunov.l1;
             curve.points.push(before.clone());
+            curve.tests.push(first);
             for _ in 0..3000 {
                 let p = tracker.step().unwrap().clone();
                 let c = tracker.problem_mut().point(&p);
-                let l1 = tracker.problem_mut().tests(&c).unwrap().lyapunov.l1;
+                let tests = tracker.problem_mut().tests(&c).unwrap();
+                let l1 = tests.lyapunov.l1;
+                curve.tests.push(tests);
                 for line in LINES {
                     if (before.second - line) * (c.second - line) < 0.0 {
                         let x = locate(&mut tracker, &previous, p.step, |q: &HopfCurvePoint| {
@@ -117,6 +124,37 @@ fn routh_hurwitz_vanishes_along_the_curve() {
         );
         // And it is the Hopf pair: the coefficients stay positive.
         assert!([a0, a1, a2, a3].iter().all(|&a| a > 0.0));
+    }
+}
+
+#[test]
+fn frequency_and_zero_hopf_test_agree_with_the_linearization() {
+    let curve = curve();
+    for (c, t) in curve.points.iter().zip(&curve.tests) {
+        let p = NormalizedParams::reference().with_tool(c.first, c.second);
+        let lin = Linearization::at(&p).unwrap();
+        // The pair +-i w of (41) (w is also the Bogdanov-Takens test: no such
+        // point while it stays away from zero).
+        let pair = lin
+            .eigenvalues()
+            .into_iter()
+            .filter(|l| l.im > 0.0)
+            .min_by(|a, b| a.re.abs().total_cmp(&b.re.abs()))
+            .unwrap();
+        assert!(
+            (pair.im - c.omega).abs() < 1e-8 * c.omega,
+            "{pair} {}",
+            c.omega
+        );
+        // det K_t = a0 m1 m2 by (41): no zero-Hopf point in the window.
+        let [a0, ..] = lin.characteristic();
+        let det = a0 * p.m1 * p.m2;
+        assert!(
+            (t.zero_hopf - det).abs() < 1e-8 * det.abs(),
+            "{} {det}",
+            t.zero_hopf
+        );
+        assert!((t.lyapunov.omega - c.omega).abs() < 1e-8 * c.omega);
     }
     assert!(curve.points.len() > 20, "{} points", curve.points.len());
 }
