@@ -8,6 +8,7 @@
 //! doublings and torus bifurcations (the driver's events), and time integration.
 
 pub mod arclength;
+pub mod codim2;
 pub mod convergence;
 pub mod driver;
 pub mod equilibrium;
