@@ -31,6 +31,10 @@ pub enum ProblemError {
     /// Hill's eigenproblem failed.
     #[error(transparent)]
     Hill(#[from] HillError),
+    /// A linear system inside the problem's residual is singular (e.g. the
+    /// bordered system of a fold-of-cycles curve).
+    #[error("singular linear system in the residual: {0}")]
+    Singular(Singular),
 }
 
 /// Why a corrector (or the tangent after it) failed at one step.

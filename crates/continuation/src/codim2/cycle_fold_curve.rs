@@ -89,13 +89,9 @@ impl<'a, F: TwoParameterFamily + ?Sized> CycleFoldCurve<'a, F> {
         let mut r = vec![0.0; m + 2];
         curve
             .fill(&x, fold.lambda, &mut r)
-            .map_err(|e| Codim2Error::Start(e.0.clone()))?;
-        let right = curve
-            .bordered_solve(false)
-            .map_err(|e| Codim2Error::Start(e.0.clone()))?;
-        let left = curve
-            .bordered_solve(true)
-            .map_err(|e| Codim2Error::Start(e.0))?;
+            .map_err(Codim2Error::Start)?;
+        let right = curve.bordered_solve(false).map_err(Codim2Error::Start)?;
+        let left = curve.bordered_solve(true).map_err(Codim2Error::Start)?;
         curve.left_border = unit(&right[..=m]);
         curve.right_border = unit(&left[..=m]);
         Ok((curve, x, fold.lambda))
@@ -128,10 +124,7 @@ impl<'a, F: TwoParameterFamily + ?Sized> CycleFoldCurve<'a, F> {
     /// `G` at `(x, first)` into `r[..=m]`; leaves the HB Jacobian in `jq`, `jw`.
     fn fill(&mut self, x: &[f64], first: f64, r: &mut [f64]) -> Result<(), ProblemError> {
         let m = self.hb.layout().len();
-        let sys = self
-            .family
-            .system(first, x[m + 1])
-            .map_err(|e| ProblemError(e.to_string()))?;
+        let sys = self.family.system(first, x[m + 1])?;
         self.hb.residual_and_jacobian(
             &sys,
             &x[..m],
@@ -170,7 +163,7 @@ impl<'a, F: TwoParameterFamily + ?Sized> CycleFoldCurve<'a, F> {
             }
         });
         self.lu.matrix().copy_from(&a);
-        self.lu.factor().map_err(|e| ProblemError(e.to_string()))?;
+        self.lu.factor().map_err(ProblemError::Singular)?;
         let mut rhs = vec![0.0; n];
         rhs[n - 1] = 1.0;
         self.lu.solve_in_place(&mut rhs);

@@ -25,7 +25,7 @@ pub enum Codim2Error {
     },
     /// The extended system cannot be set up at the starting point.
     #[error("cannot start the curve: {0}")]
-    Start(String),
+    Start(crate::arclength::ProblemError),
     /// The model failed at the parameters.
     #[error(transparent)]
     Family(#[from] FamilyError),

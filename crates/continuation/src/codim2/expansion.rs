@@ -7,7 +7,7 @@ use faer::{c64, Mat};
 
 use super::Codim2Error;
 use crate::polynomial::{Monomial, PolynomialSystem};
-use crate::vector_field::VectorField;
+use crate::vector_field::Jacobian;
 
 /// A vector field's Jacobian and second and third derivatives at an equilibrium.
 pub trait LocalExpansion {
@@ -138,6 +138,7 @@ fn partial(m: &Monomial, rest: &[f64], indices: &[usize]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::vector_field::VectorField;
     use nalgebra::DMatrix;
 
     /// The forms against central differences of the first-order field itself.

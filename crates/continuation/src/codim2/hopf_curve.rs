@@ -127,9 +127,7 @@ impl<'a, F: TwoParameterFamily + ?Sized> HopfCurve<'a, F> {
     }
 
     fn system(&self, first: f64, second: f64) -> Result<PolynomialSystem, ProblemError> {
-        self.family
-            .system(first, second)
-            .map_err(|e| ProblemError(e.to_string()))
+        Ok(self.family.system(first, second)?)
     }
 
     /// The residual at `(x, first)` into `r`.

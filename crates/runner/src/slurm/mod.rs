@@ -95,9 +95,7 @@ impl SlurmError {
     /// 2 for a bad job or bad options (nothing written), 1 otherwise.
     fn exit_code(&self) -> u8 {
         match self {
-            Self::Job(_)
-            | Self::TooManyShards { .. }
-            | Self::Path { .. } => 2,
+            Self::Job(_) | Self::TooManyShards { .. } | Self::Path { .. } => 2,
             Self::Executable(_) | Self::Write { .. } | Self::NoSbatch(_) | Self::Sbatch { .. } => 1,
         }
     }
