@@ -275,8 +275,8 @@ fn check_refuses_what_a_run_refuses_before_work() {
         "cycle-start-outside-its-range",
         "name = \"t\"\nkind = \"forced\"\n[model]\nomega = 2.0\nxc = -1.0\n\
          [[forced.start]]\nfrom = \"cycle\"\ncycle = \"small\"\nrange = [-1.8, -1.2]\n",
-        6,
-        "forced.start",
+        9,
+        "forced.start.range",
     );
 }
 
