@@ -222,18 +222,21 @@ fn a_locked_folder_is_refused_and_stale_files_are_removed() {
     assert_eq!(names(&dir), ["xc"]);
 }
 
-#[test]
-fn a_killed_run_keeps_the_previous_result_and_resumes_to_the_same_tables() {
-    let dir = scratch("kill");
+/// Kills a run of `job_file` into a folder holding another job's result after
+/// each of `delays` (ms), then resumes it: the previous result stays intact while
+/// the killed run's staging folder is there, and the resumed tables are those of
+/// one uninterrupted run.
+fn killed_and_resumed(job_file: &str, delays: &[u64]) {
+    let dir = scratch(&format!("kill-{job_file}"));
     let reference = dir.join("reference");
-    run_ok(&job("yc_family.toml"), &reference, "1");
+    run_ok(&job(job_file), &reference, "1");
     let out = dir.join("out");
     run_ok(&job("xc_sweep.toml"), &out, "1");
     let previous = tables(&out);
-    for delay in [5, 40, 120, 250] {
+    for &delay in delays {
         let mut child = Command::new(env!("CARGO_BIN_EXE_runner"))
             .args([
-                s(&job("yc_family.toml")),
+                s(&job(job_file)),
                 "--out",
                 s(&out),
                 "--quiet",
@@ -252,7 +255,7 @@ fn a_killed_run_keeps_the_previous_result_and_resumes_to_the_same_tables() {
             assert_eq!(tables(&out), previous, "killed after {delay} ms");
         }
         let r = runner(&[
-            s(&job("yc_family.toml")),
+            s(&job(job_file)),
             "--out",
             s(&out),
             "--quiet",
@@ -272,6 +275,17 @@ fn a_killed_run_keeps_the_previous_result_and_resumes_to_the_same_tables() {
         // The next kill's previous result is this one.
         run_ok(&job("xc_sweep.toml"), &out, "1");
     }
+}
+
+#[test]
+fn a_killed_run_keeps_the_previous_result_and_resumes_to_the_same_tables() {
+    killed_and_resumed("yc_family.toml", &[5, 40, 120, 250]);
+}
+
+#[test]
+fn killed_map_and_forced_runs_resume_to_the_same_tables() {
+    killed_and_resumed("stability_map_s_ro.toml", &[5, 60, 200]);
+    killed_and_resumed("forced_region1_pd_branch.toml", &[5, 30]);
 }
 
 #[test]
