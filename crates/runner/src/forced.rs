@@ -12,6 +12,7 @@ use crate::job::resolved::JobKind;
 use crate::job::Job;
 use crate::outcome::Outcome;
 use crate::study::forced_start::InitialState;
+use crate::study::listener::Listener;
 use crate::study::{forced, forced_branch, forced_map, Failure};
 use crate::tasks::Task;
 
@@ -31,7 +32,7 @@ pub fn preflight(job: &Job, tasks: &[Task]) -> Result<(), String> {
 }
 
 /// The numerics of one task of a forced job.
-pub fn forced_outcome(job: &Job, task: &Task, stage: &(dyn Fn(&str) + Sync)) -> Outcome {
+pub fn forced_outcome(job: &Job, task: &Task, stage: &dyn Listener) -> Outcome {
     let Some(f) = &job.forced else {
         return Outcome::Failed(Failure::new("job", "the job has no [forced] settings"));
     };

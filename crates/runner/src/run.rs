@@ -21,6 +21,7 @@ use crate::part::{self, Part};
 use crate::progress::{Mode, Progress};
 use crate::regions;
 use crate::shard::Shard;
+use crate::study::listener::Listener;
 use crate::study::{branches, map, Failure};
 use crate::tables;
 use crate::tasks::{tasks, Task};
@@ -90,8 +91,7 @@ pub struct Summary {
 fn run_task(job: &Job, task: &Task, progress: &Progress) -> TaskOutcome {
     let shown = progress.task(task);
     let started = Instant::now();
-    let stage = |what: &str| shown.stage(what);
-    let outcome = isolate::catch(|| compute(job, task, &stage))
+    let outcome = isolate::catch(|| compute(job, task, &shown))
         .unwrap_or_else(|why| Outcome::Failed(Failure::new("internal error", why)));
     let outcome = TaskOutcome {
         task: task.clone(),
@@ -103,10 +103,10 @@ fn run_task(job: &Job, task: &Task, progress: &Progress) -> TaskOutcome {
 }
 
 /// The numerics of one task.
-fn compute(job: &Job, task: &Task, stage: &(dyn Fn(&str) + Sync)) -> Outcome {
+fn compute(job: &Job, task: &Task, stage: &dyn Listener) -> Outcome {
     match (job.kind, &job.continuation, &job.map) {
         (JobKind::Forced | JobKind::ForcedMap | JobKind::ForcedBranch, _, _) => {
-            forced_outcome(job, task, &stage)
+            forced_outcome(job, task, stage)
         }
         (JobKind::Branches, Some(c), _) => match branches::run(task.params, c, stage) {
             Ok(study) => {
@@ -116,7 +116,7 @@ fn compute(job: &Job, task: &Task, stage: &(dyn Fn(&str) + Sync)) -> Outcome {
             Err(f) => Outcome::Failed(f),
         },
         (JobKind::StabilityMap, _, Some(m)) => {
-            stage("stability map");
+            stage.stage("stability map");
             Outcome::Map(map::run(task.params, m))
         }
         _ => Outcome::Failed(Failure::new("job", "the job has no settings for its kind")),

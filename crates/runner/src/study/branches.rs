@@ -3,7 +3,6 @@
 //! relative system (32) from the first Hopf point and from every further Hopf
 //! point that no branch has returned to.
 
-use continuation::driver::Progress;
 use continuation::equilibrium::{
     observed_equilibrium_branch, BranchEnd, EquilibriumBranch, HopfPoint,
 };
@@ -13,6 +12,7 @@ use joint_model::{FixedPoint, NormalizedParams};
 use serde::Serialize;
 
 use super::harmonics::{self, Comparison};
+use super::listener::{self, Listener};
 use super::{settings, Failure};
 use crate::job::resolved::{Continuation, HarmonicsChoice};
 
@@ -74,36 +74,12 @@ pub struct BranchStudy {
 /// steps on, still close to the Hopf point.
 const CRITICALITY_POINT: usize = 3;
 
-/// Points between two progress reports of a branch.
-const PROGRESS_EVERY: usize = 50;
-
-/// Where a branch's progress goes: the task's stage, what is followed, and the
-/// name of the parameter.
-pub(super) type Report<'a> = (&'a dyn Fn(&str), &'a str, &'a str);
-
-/// The driver's progress of the branch `what` told to `stage` every
-/// [`PROGRESS_EVERY`] points: the points done and the parameter reached.
-pub(super) fn progress<'a>(
-    stage: &'a dyn Fn(&str),
-    what: &'a str,
-    parameter: &'a str,
-) -> impl FnMut(&Progress) + 'a {
-    move |p: &Progress| {
-        if p.points.is_multiple_of(PROGRESS_EVERY) {
-            stage(&format!(
-                "{what}: {} of at most {} points, {parameter} = {:.6}",
-                p.points, p.max_points, p.lambda
-            ));
-        }
-    }
-}
-
 /// Runs the branches of one task; `stage` hears what is being computed and the
 /// progress of each branch.
 pub fn run(
     params: NormalizedParams,
     c: &Continuation,
-    stage: &dyn Fn(&str),
+    stage: &dyn Listener,
 ) -> Result<BranchStudy, Failure> {
     let absolute = JointFamily {
         base: params,
@@ -114,7 +90,6 @@ pub fn run(
         coordinates: Coordinates::Relative,
         ..absolute
     };
-    stage("equilibria");
     let mut failures = Vec::new();
     let equilibrium = equilibria(&absolute, c, &mut failures, stage)?;
     let mut cycles: Vec<CycleBranch> = Vec::new();
@@ -140,9 +115,8 @@ pub fn run(
         let (n, branch) = match chosen {
             Some(n) => {
                 let what = format!("{label} (n = {n})");
-                stage(&what);
-                let parameter = c.parameter.to_string();
-                let mut observer = progress(stage, &what, &parameter);
+                stage.stage(&what);
+                let mut observer = listener::points(stage);
                 match observed_branch_from_hopf(&relative, &start, &settings(n), &mut observer) {
                     Ok(b) => (n, b),
                     Err(e) => {
@@ -159,7 +133,7 @@ pub fn run(
                     settings,
                     c.auto_tolerance,
                     c.max_harmonics,
-                    (stage, &what, &c.parameter.to_string()),
+                    (stage, &what),
                 );
                 let choice = match picked {
                     Ok(choice) => choice,
@@ -218,7 +192,7 @@ fn equilibria(
     family: &JointFamily,
     c: &Continuation,
     failures: &mut Vec<Failure>,
-    stage: &dyn Fn(&str),
+    stage: &dyn Listener,
 ) -> Result<EquilibriumBranch, Failure> {
     let at_start = family.params(c.start);
     let x0 = FixedPoint::solve(&at_start)
@@ -230,14 +204,14 @@ fn equilibria(
         })?
         .z;
     let es = settings::equilibrium(c, family.base.ro);
-    let parameter = c.parameter.to_string();
     let follow = |forward: bool| {
         let what = if forward {
             "equilibria forward"
         } else {
             "equilibria backward"
         };
-        let mut observer = progress(stage, what, &parameter);
+        stage.stage(what);
+        let mut observer = listener::points(stage);
         observed_equilibrium_branch(family, &x0, c.start, forward, &es, &mut observer)
             .map_err(|e| Failure::new("equilibria", e.to_string()))
     };

@@ -15,8 +15,10 @@ use continuation::polynomial::{FirstOrder, PolynomialSystem};
 use joint_model::forced::{forcing_period, integrator};
 use joint_model::NormalizedParams;
 use rayon::prelude::*;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 use super::forced_start::{initial_state, InitialState};
+use super::listener::{Listener, Prefixed};
 use super::Failure;
 use crate::job::forced::{Direction, Forced, TransientChoice, AUTO_FIRST_TRANSIENT};
 
@@ -210,12 +212,12 @@ fn run_one(
     params: &NormalizedParams,
     forced: &Forced,
     index: usize,
-    stage: &(dyn Fn(&str) + Sync),
+    stage: &dyn Listener,
 ) -> Result<ForcedRun, Failure> {
     let label = |f: Failure| Failure::new(format!("start {index}: {}", f.stage), f.message);
-    let heard = |what: &str| stage(&format!("start {index}: {what}"));
+    let heard = Prefixed::new(stage, format!("start {index}: "));
     let initial = initial_state(*params, &forced.start[index], &heard).map_err(label)?;
-    heard("run and exponents");
+    heard.stage("run and exponents");
     let system = system(params).map_err(label)?;
     let field = field(&system).map_err(label)?;
     let analysis = analyse_from(&field, params, &initial.state, forced).map_err(label)?;
@@ -233,15 +235,17 @@ fn run_one(
 
 /// Runs every start of a forced task (in parallel on the current rayon pool,
 /// collected in order).
-pub fn run(
-    params: NormalizedParams,
-    forced: &Forced,
-    stage: &(dyn Fn(&str) + Sync),
-) -> ForcedStudy {
+pub fn run(params: NormalizedParams, forced: &Forced, stage: &dyn Listener) -> ForcedStudy {
+    let total = forced.start.len();
+    let done = AtomicUsize::new(0);
     ForcedStudy {
-        runs: (0..forced.start.len())
+        runs: (0..total)
             .into_par_iter()
-            .map(|i| run_one(&params, forced, i, stage))
+            .map(|i| {
+                let run = run_one(&params, forced, i, stage);
+                stage.work(done.fetch_add(1, Ordering::Relaxed) + 1, total, "starts");
+                run
+            })
             .collect(),
     }
 }

@@ -14,7 +14,8 @@ use continuation::equilibrium::BranchEnd;
 use continuation::family::{FamilyError, SystemFamily};
 use continuation::forced::MotionKind;
 use continuation::periodic::{
-    branch_from_point, solve_cycle, FloquetMethod, PeriodicBranch, PeriodicSettings, PhaseCondition,
+    observed_branch_from_point, solve_cycle, FloquetMethod, PeriodicBranch, PeriodicSettings,
+    PhaseCondition,
 };
 use continuation::polynomial::PolynomialSystem;
 use joint_model::family::{Coordinates, JointFamily, Parameter};
@@ -23,6 +24,7 @@ use rayon::prelude::*;
 
 use super::forced::{analyse_from, field, system};
 use super::forced_start::{initial_state, InitialState};
+use super::listener::{self, Listener, Prefixed};
 use super::{settings, Failure};
 use crate::job::forced::{Branch, Forced};
 use crate::job::resolved::FloquetChoice;
@@ -113,10 +115,10 @@ fn from_start(
     b: &Branch,
     index: usize,
     initial: &InitialState,
-    stage: &(dyn Fn(&str) + Sync),
+    stage: &dyn Listener,
 ) -> Result<Vec<PeriodicBranch>, Failure> {
-    let heard = |what: &str| stage(&format!("start {index}: {what}"));
-    heard("steady state");
+    let heard = Prefixed::new(stage, format!("start {index}: "));
+    heard.stage("steady state");
     let system = system(params)?;
     let field = field(&system)?;
     let steady = analyse_from(&field, params, &initial.state, forced)?;
@@ -144,18 +146,19 @@ fn from_start(
     let family =
         |lambda: f64| -> Result<PolynomialSystem, FamilyError> { joint.system(lambda * unit) };
     let ps = periodic_settings(b, params.ro, unit);
-    heard("HB solve");
+    heard.stage("HB solve");
     let point = solve_cycle(&family, value / unit, &guess, 0.0, &ps)
         .map_err(|e| Failure::new("HB solve", e.to_string()))?;
     [true, false]
         .into_iter()
         .map(|forward| {
-            heard(if forward {
+            heard.stage(if forward {
                 "branch forward"
             } else {
                 "branch backward"
             });
-            branch_from_point(&family, &point, forward, &ps)
+            let mut observer = listener::points(&heard);
+            observed_branch_from_point(&family, &point, forward, &ps, &mut observer)
                 .map(|branch| in_parameter(branch, unit))
                 .map_err(|e| Failure::new("branch", e.to_string()))
         })
@@ -171,12 +174,12 @@ pub fn run(
     params: NormalizedParams,
     forced: &Forced,
     b: &Branch,
-    stage: &(dyn Fn(&str) + Sync),
+    stage: &dyn Listener,
 ) -> ForcedBranchStudy {
     let results: Vec<StartResult> = (0..forced.start.len())
         .into_par_iter()
         .map(|i| {
-            let heard = |what: &str| stage(&format!("start {i}: {what}"));
+            let heard = Prefixed::new(stage, format!("start {i}: "));
             let prefixed = |f: Failure| Failure::new(format!("start {i}: {}", f.stage), f.message);
             match initial_state(params, &forced.start[i], &heard) {
                 Ok(initial) => {

@@ -13,9 +13,11 @@ use joint_model::family::Parameter;
 use joint_model::stability_map::linspace;
 use joint_model::NormalizedParams;
 use rayon::prelude::*;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 use super::forced::{analyse_from, field, system};
 use super::forced_start::{initial_state, InitialState};
+use super::listener::{Listener, Prefixed};
 use super::Failure;
 use crate::job::forced::{nearby_offset, Axis, Forced, Grid};
 
@@ -124,14 +126,14 @@ pub fn run(
     params: NormalizedParams,
     forced: &Forced,
     grid: &Grid,
-    stage: &(dyn Fn(&str) + Sync),
+    stage: &dyn Listener,
 ) -> ForcedMapStudy {
     let initial: Vec<Result<InitialState, Failure>> = forced
         .start
         .iter()
         .enumerate()
         .map(|(i, s)| {
-            initial_state(params, s, &|what| stage(&format!("start {i}: {what}")))
+            initial_state(params, s, &Prefixed::new(stage, format!("start {i}: ")))
                 .map_err(|f| Failure::new(format!("start {i}: {}", f.stage), f.message))
         })
         .collect();
@@ -139,7 +141,8 @@ pub fn run(
         .into_iter()
         .flat_map(|(e, w)| (0..forced.start.len()).map(move |s| (e, w, s)))
         .collect();
-    stage(&format!("{} runs", cases.len()));
+    stage.stage(&format!("{} runs", cases.len()));
+    let done = AtomicUsize::new(0);
     let points = cases
         .par_iter()
         .map(|&(eps, omega, start)| {
@@ -153,12 +156,15 @@ pub fn run(
                 }),
                 Err(f) => Err(f.clone()),
             };
-            MapPoint {
+            let point = MapPoint {
                 eps,
                 omega,
                 start,
                 reading,
-            }
+            };
+            let finished = done.fetch_add(1, Ordering::Relaxed) + 1;
+            stage.work(finished, cases.len(), "grid points");
+            point
         })
         .collect();
     ForcedMapStudy { initial, points }

@@ -13,6 +13,7 @@ use joint_model::family::{Coordinates, JointFamily, Parameter};
 use joint_model::NormalizedParams;
 use serde::Serialize;
 
+use super::listener::Listener;
 use super::{branches, settings, Failure};
 use crate::job::forced::{CycleChoice, Start};
 use crate::job::resolved::{Continuation, HarmonicsChoice};
@@ -56,7 +57,7 @@ fn stable_cycles_at(
     params: NormalizedParams,
     range: [f64; 2],
     harmonics: usize,
-    stage: &dyn Fn(&str),
+    stage: &dyn Listener,
 ) -> Result<Vec<CyclePoint>, Failure> {
     let xc = params.xc;
     let base = unforced(params);
@@ -74,7 +75,7 @@ fn stable_cycles_at(
         coordinates: Coordinates::Relative,
     };
     let ps = settings::periodic(&c, base.ro, harmonics);
-    stage("cycles at xc");
+    stage.stage("cycles at xc");
     let mut found: Vec<CyclePoint> = Vec::new();
     for branch in &study.cycles {
         for pair in branch.branch.points.windows(2) {
@@ -114,7 +115,7 @@ fn stable_cycles_at(
 pub fn initial_state(
     params: NormalizedParams,
     start: &Start,
-    stage: &dyn Fn(&str),
+    stage: &dyn Listener,
 ) -> Result<InitialState, Failure> {
     match *start {
         Start::FixedPoint { offset } => Ok(InitialState {

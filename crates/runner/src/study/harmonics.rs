@@ -8,6 +8,7 @@ use continuation::periodic::{PeriodicBranch, PeriodicSettings, SpecialKind};
 use joint_model::family::JointFamily;
 use serde::Serialize;
 
+use super::listener::{self, Listener};
 use super::Failure;
 
 /// The first harmonic count tried.
@@ -81,8 +82,8 @@ pub struct Choice {
 }
 
 /// Follows the branch from `hopf` at n = 5, 7, ... until n agrees with n + 2 to
-/// `tolerance`, telling `stage` what is computed (`what` and n) and the progress
-/// in `parameter`. When `max` is reached first, or a branch at a larger n fails, the
+/// `tolerance`, telling `stage` what is computed (`what` and n) and the points
+/// done. When `max` is reached first, or a branch at a larger n fails, the
 /// last good branch is returned with the reason in `unconverged`; an error only
 /// when not even n = 5 could start.
 pub fn choose(
@@ -91,12 +92,12 @@ pub fn choose(
     settings: impl Fn(usize) -> PeriodicSettings,
     tolerance: f64,
     max: usize,
-    (stage, what, parameter): super::branches::Report<'_>,
+    (stage, what): (&dyn Listener, &str),
 ) -> Result<Choice, Failure> {
     let run = |n: usize| {
         let what = format!("{what} n = {n}");
-        stage(&what);
-        let mut observer = super::branches::progress(stage, &what, parameter);
+        stage.stage(&what);
+        let mut observer = listener::points(stage);
         continuation::periodic::observed_branch_from_hopf(family, hopf, &settings(n), &mut observer)
             .map_err(|e| Failure::new(format!("harmonics: branch at n = {n}"), e.to_string()))
     };

@@ -7,6 +7,7 @@ pub mod forced_branch;
 pub mod forced_map;
 pub mod forced_start;
 pub mod harmonics;
+pub mod listener;
 pub mod map;
 pub mod settings;
 
