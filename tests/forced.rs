@@ -362,4 +362,8 @@ fn the_si_reference_set_is_the_dimensionless_one_exactly() {
     ]);
     let resolved = String::from_utf8(r.stdout).unwrap();
     assert!(resolved.contains("\nsigma = 3.4\n"), "{resolved}");
+    assert!(
+        resolved.contains("\nmu = 0.3333333333333333\n"),
+        "{resolved}"
+    );
 }

@@ -110,7 +110,7 @@ impl ForcedCase {
 
     /// The dimensionless parameters: `eps / ro = e / r`, `Omega = 2 pi f / omega0`.
     pub fn params(&self) -> Result<NormalizedParams, ParamError> {
-        Ok(self.physical().normalized()?.dimensionless())
+        self.physical().dimensionless()
     }
 }
 

@@ -164,8 +164,8 @@ impl PhysicalParams {
     /// `c = 20 sigma Q / (b L^3 ro^2)` is not a double; of the doubles next to it,
     /// the one whose conversion gives sigma = [`REFERENCE_SIGMA`] exactly is taken,
     /// so that a job in SI units and one in dimensionless keys run the same sigma
-    /// bit for bit. (mu = J / (m (L/2)^2) stays one ulp above 1/3: no double J
-    /// next to m L^2 / 12 converts to 1/3 exactly.)
+    /// bit for bit. J is the slender support's m L^2 / 12, which
+    /// [`PhysicalParams::dimensionless`] turns into mu = 1/3 exactly.
     pub fn reference() -> Self {
         let (m, l, b) = (50.0, 0.5, 0.05);
         let omega0: f64 = 930.0;
@@ -197,8 +197,26 @@ impl PhysicalParams {
 
     /// sigma = s ro^2 as the conversion gives it (NaN for an invalid set).
     fn dimensionless_sigma(&self) -> f64 {
-        self.normalized()
-            .map_or(f64::NAN, |n| n.dimensionless().sigma())
+        self.dimensionless().map_or(f64::NAN, |d| d.sigma())
+    }
+
+    /// The dimensionless set (m1 = 1, Q = 1, docs/model.md section 2) straight from
+    /// the SI values: [`NormalizedParams::dimensionless`] of the normalized set, but
+    /// with mu = m2/m1 = J / (m (L/2)^2) computed as `(J / (m L^2 / 12)) / 3`, the
+    /// inertia relative to a slender uniform bar of the joint's length, over 3.
+    ///
+    /// Both orders are within a few ulps of the true ratio, but no double J makes
+    /// `J / (L/2)^2 / m` (or any other order of the direct quotient) equal the
+    /// double 1/3; in this order a support given as a slender bar (`J = m L^2 / 12`
+    /// evaluated in doubles, or the shortest decimal of that double, as in the
+    /// reference set) has ratio 1 exactly and so mu = 1/3 bit for bit, the same mu
+    /// as a job in dimensionless keys.
+    pub fn dimensionless(&self) -> Result<NormalizedParams, ParamError> {
+        let slender_bar = self.m * self.l * self.l / 12.0;
+        Ok(NormalizedParams {
+            m2: self.j / slender_bar / 3.0,
+            ..self.normalized()?.dimensionless()
+        })
     }
 
     /// Checks every value, naming the first that is not admissible.
@@ -272,9 +290,8 @@ impl NormalizedParams {
     /// The reference set of docs/model.md section 7 in dimensionless form, xc = -1.5.
     pub fn reference() -> Self {
         PhysicalParams::reference()
-            .normalized()
-            .expect("the reference set is valid")
             .dimensionless()
+            .expect("the reference set is valid")
     }
 
     /// Checks every value, naming the first that is not admissible.
@@ -361,7 +378,7 @@ mod tests {
         // Exactly the dimensionless reference, not to a rounding.
         assert_eq!(p.sigma(), REFERENCE_SIGMA);
         assert_eq!(p.ro, 6.4e-5);
-        assert!((p.m2 - 1.0 / 3.0).abs() <= f64::EPSILON / 4.0);
+        assert_eq!(p.m2, 1.0 / 3.0);
         assert_eq!((p.fx, p.fy, p.zeta, p.yc), (0.32, 0.4, 0.05, 2.0));
         // ... and the SI values the nearest doubles to their formulas, within ulps.
         let si = PhysicalParams::reference();
@@ -374,6 +391,48 @@ mod tests {
         let phys = PhysicalParams::reference();
         assert!((phys.c / 1.1487e20 - 1.0).abs() < 1e-3);
         assert!((phys.normalized().unwrap().omega0() - 930.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn si_reference_gives_every_dimensionless_value_bit_for_bit() {
+        // The SI reference, and J as a job file writes it (the shortest decimal of
+        // 50 * 0.5^2 / 12), converted: every dimensionless value is the reference's
+        // double exactly.
+        let si = PhysicalParams::reference();
+        let written = PhysicalParams {
+            j: 1.041_666_666_666_666_7,
+            ..si
+        };
+        assert_eq!(written.j, si.j);
+        for p in [si, written] {
+            let d = p.dimensionless().unwrap();
+            assert_eq!((d.m1, d.q), (1.0, 1.0));
+            assert_eq!(d.sigma(), 3.4);
+            assert_eq!(d.m2, 1.0 / 3.0);
+            assert_eq!(d.ro, 6.4e-5);
+            assert_eq!((d.xc, d.yc), (-1.5, 2.0));
+            assert_eq!((d.fx, d.fy, d.zeta), (0.32, 0.4, 0.05));
+            assert_eq!((d.eps, d.omega, d.ys, d.cs), (0.0, 0.0, 0.0, 0.0));
+        }
+        // An inertia that is not the slender bar's keeps its own ratio: twice the
+        // bar's is mu = 2/3, within an ulp of the direct quotient J / (m (L/2)^2).
+        let heavy = PhysicalParams {
+            j: 2.0 * si.j,
+            ..si
+        };
+        let d = heavy.dimensionless().unwrap();
+        assert_eq!(d.m2, 2.0 / 3.0);
+        let direct = heavy.j / (heavy.m * 0.25 * 0.25);
+        assert!((d.m2 - direct).abs() <= f64::EPSILON * direct);
+        let odd = PhysicalParams {
+            j: 0.7,
+            m: 13.0,
+            l: 0.31,
+            ..si
+        };
+        let direct = odd.j / (odd.m * 0.155 * 0.155);
+        let d = odd.dimensionless().unwrap();
+        assert!((d.m2 - direct).abs() <= 4.0 * f64::EPSILON * direct);
     }
 
     #[test]

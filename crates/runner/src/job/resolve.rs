@@ -370,7 +370,7 @@ impl Checker<'_> {
                 .map_or(table.span(), |(_, s)| s.clone());
             self.error(span, &format!("model.physical.{name}"), message)
         };
-        let normalized = p.normalized().map_err(|e| {
+        let dimensionless = p.dimensionless().map_err(|e| {
             let name = match &e {
                 ParamError::NotFinite { name, .. }
                 | ParamError::NotPositive { name, .. }
@@ -390,7 +390,7 @@ impl Checker<'_> {
                 parameter_value(Parameter::Fy, 0.0).unwrap_err(),
             ));
         }
-        Ok(Model::from_params(&normalized.dimensionless()))
+        Ok(Model::from_params(&dimensionless))
     }
 
     fn steps(&self, file: &StepsFile, key: &str, default: Steps) -> Result<Steps, JobError> {
