@@ -169,7 +169,7 @@ pub fn analyse<F: Jacobian + ?Sized>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::forced::test_systems::{forced_linear, linear_response};
+    use crate::forced::test_systems::{duffing, forced_linear, linear_response};
     use crate::forced::{recurrence_period, Extension};
     use crate::integrate::Dopri5;
     use std::f64::consts::TAU;
@@ -283,6 +283,100 @@ mod tests {
             "{} {}",
             capped.capped,
             capped.transient_periods
+        );
+    }
+
+    /// The twin-well Duffing `x'' + 0.25 x' - x + x^3 = 0.264 cos t`, just below
+    /// the crisis (near gamma = 0.265) that makes its chaotic set an attractor:
+    /// there the set is a chaotic saddle, and a motion wanders chaotically for a
+    /// start-dependent time (shown by long integration: tens to hundreds of
+    /// forcing periods) before it escapes to a periodic orbit in one well.
+    fn transient_chaos(x0: [f64; 2], transient: usize, extend: Option<Extension>) -> Analysis {
+        let sys = duffing(0.25, -1.0, 1.0, 0.264, 1.0);
+        let field = sys.first_order().unwrap();
+        let integrator = Dopri5 {
+            rtol: 1e-10,
+            atol: 1e-10,
+            max_steps: 10_000_000,
+            ..Dopri5::default()
+        };
+        let settings = AnalysisSettings {
+            run: RunSettings {
+                integrator,
+                transient_periods: transient,
+                periods: 100,
+                samples_per_period: 16,
+            },
+            lyapunov: LyapunovSettings {
+                integrator,
+                exponents: 1,
+                interval: TAU,
+                settle: 20,
+                renormalizations: 100,
+                blocks: 10,
+            },
+            classify: ClassifySettings {
+                max_period: 16,
+                recurrence_tolerance: 1e-6,
+                max_curves: 4,
+                max_order_defects: 0.01,
+                plane: [0, 1],
+                significance: 4.0,
+                zero_exponent: 1e-3,
+            },
+            extend,
+        };
+        analyse(&field, &x0, TAU, &settings).unwrap()
+    }
+
+    #[test]
+    fn transient_chaos_escapes_and_its_short_verdicts_depend_on_the_start() {
+        // 24 starts across both wells. Run long (the automatic transient), every one
+        // escapes to the period-1 orbit, at a start-dependent time. With a short
+        // fixed transient (20 periods) most are unresolved, but a start still on
+        // the chaotic saddle is called chaotic with a significant positive exponent
+        // (measured: 0.128 +- 0.016 at (0.3, -0.3), which escapes after 680
+        // periods): no single finite run can tell transient chaos from chaos. What
+        // does tell is the set of verdicts over the starts, which is not one verdict.
+        let cap = Extension {
+            max_transient_periods: 5000,
+        };
+        let starts: Vec<[f64; 2]> = (0..24)
+            .map(|k| [-1.5 + 0.6 * (k % 6) as f64, -0.9 + 0.6 * (k / 6) as f64])
+            .collect();
+        let mut lengths = Vec::new();
+        let mut short_kinds: Vec<MotionKind> = Vec::new();
+        for &x0 in &starts {
+            let long = transient_chaos(x0, 20, Some(cap));
+            assert!(
+                matches!(long.classification.kind, MotionKind::Periodic { period: 1 })
+                    && !long.capped,
+                "{x0:?}: {:?} after {}",
+                long.classification,
+                long.transient_periods
+            );
+            lengths.push(long.transient_periods);
+            let kind = transient_chaos(x0, 20, None).classification.kind;
+            if kind == MotionKind::Chaotic {
+                // Chaotic through the short run's record and exponents (periods 20
+                // to 240), escaped only in a later block.
+                assert!(
+                    long.transient_periods > 240,
+                    "{x0:?}: {}",
+                    long.transient_periods
+                );
+            }
+            if !short_kinds.iter().any(|&k| k == kind) {
+                short_kinds.push(kind);
+            }
+        }
+        lengths.sort_unstable();
+        assert!(lengths[0] < lengths[lengths.len() - 1], "{lengths:?}");
+        // The chaotic saddle is there (a short run on it is chaotic), and the
+        // starts disagree among themselves.
+        assert!(
+            short_kinds.contains(&MotionKind::Chaotic) && short_kinds.len() >= 2,
+            "{short_kinds:?} {lengths:?}"
         );
     }
 }
