@@ -366,7 +366,7 @@ mod tests {
                     long.transient_periods
                 );
             }
-            if !short_kinds.iter().any(|&k| k == kind) {
+            if !short_kinds.contains(&kind) {
                 short_kinds.push(kind);
             }
         }
