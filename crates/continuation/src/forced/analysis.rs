@@ -346,6 +346,7 @@ mod tests {
             .collect();
         let mut lengths = Vec::new();
         let mut short_kinds: Vec<MotionKind> = Vec::new();
+        let mut on_the_saddle = None;
         for &x0 in &starts {
             let long = transient_chaos(x0, 20, Some(cap));
             assert!(
@@ -365,6 +366,7 @@ mod tests {
                     "{x0:?}: {}",
                     long.transient_periods
                 );
+                on_the_saddle.get_or_insert(x0);
             }
             if !short_kinds.contains(&kind) {
                 short_kinds.push(kind);
@@ -378,5 +380,17 @@ mod tests {
             short_kinds.contains(&MotionKind::Chaotic) && short_kinds.len() >= 2,
             "{short_kinds:?} {lengths:?}"
         );
+        // Starts 1e-9 apart on the saddle escape after different times: when a
+        // run settles is the last digits' business, not the parameters'.
+        let x0 = on_the_saddle.unwrap();
+        let mut escapes: Vec<usize> = (0..4)
+            .map(|j| {
+                let nearby = [x0[0] + 1e-9 * j as f64, x0[1]];
+                transient_chaos(nearby, 20, Some(cap)).transient_periods
+            })
+            .collect();
+        escapes.sort_unstable();
+        escapes.dedup();
+        assert!(escapes.len() >= 2, "{escapes:?}");
     }
 }
