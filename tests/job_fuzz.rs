@@ -634,7 +634,7 @@ fn generated_jobs_keep_the_exit_code_and_output_promises() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
-/// Admissible jobs that once killed the process (issue 9): the fixed point stops
+/// Admissible jobs that once killed the process: the fixed point stops
 /// being unique inside the range (near xc = -0.7 with sigma = 0.001), which the
 /// equilibrium branch walks into. Each ends as a run, exit 0 or 1, with its
 /// folder; none panics. Short periodic branches: the equilibria are what matter.
