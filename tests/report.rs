@@ -43,7 +43,11 @@ fn the_report_links_every_file_of_the_folder_and_shows_the_failure() {
     assert_eq!(run.status.code(), Some(1), "{run:?}");
     let manifest: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("manifest.json")).unwrap()).unwrap();
-    runner::report::write(&out, &manifest).unwrap();
+    // The page the run itself wrote, and listed with its checksum.
+    assert!(
+        manifest["files"].get("index.html").is_some(),
+        "the manifest lists index.html"
+    );
     let html = std::fs::read_to_string(out.join("index.html")).unwrap();
 
     assert!(html.contains("name=\"viewport\""));

@@ -44,11 +44,19 @@ pub fn write(folder: &Path, manifest: &Value) -> std::io::Result<()> {
         .filter_map(|e| e.file_name().into_string().ok())
         .filter(|n| !n.starts_with('.') && n != "index.html")
         .collect();
+    // A run writes its manifest after this page (the manifest lists the page
+    // with its checksum), so it is linked whether or not it is there yet.
+    if !files.iter().any(|n| n == crate::manifest::NAME) {
+        files.push(crate::manifest::NAME.to_string());
+    }
     files.sort();
-    let html = page(folder, manifest, &files);
-    let tmp = folder.join(".index.html.tmp");
-    std::fs::write(&tmp, html)?;
-    std::fs::rename(tmp, folder.join("index.html"))
+    // The folder is a staging folder, replaced whole at the end: no temporary
+    // file is needed here.
+    crate::write::bytes(
+        folder,
+        "index.html",
+        page(folder, manifest, &files).as_bytes(),
+    )
 }
 
 fn page(folder: &Path, manifest: &Value, files: &[String]) -> String {
