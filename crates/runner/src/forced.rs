@@ -5,7 +5,6 @@
 use std::collections::BTreeMap;
 
 use continuation::forced::MotionKind;
-use joint_model::FixedPoint;
 use serde::Serialize;
 
 use crate::job::resolved::JobKind;
@@ -15,21 +14,6 @@ use crate::study::forced_start::InitialState;
 use crate::study::listener::Listener;
 use crate::study::{forced, forced_branch, forced_map, Failure};
 use crate::tasks::Task;
-
-/// Checks that every task of a forced job can start: admissible parameters and a
-/// unique fixed point. (That a cycle start's range holds every task's xc is a
-/// check of the job file, `job::resolve`.)
-pub fn preflight(job: &Job, tasks: &[Task]) -> Result<(), String> {
-    if job.forced.is_none() {
-        return Ok(());
-    }
-    for t in tasks {
-        let at = |why: String| format!("task {} ({}): {why}", t.id, t.label());
-        t.params.validate().map_err(|e| at(e.to_string()))?;
-        FixedPoint::solve(&t.params).map_err(|e| at(format!("no unique fixed point: {e}")))?;
-    }
-    Ok(())
-}
 
 /// The numerics of one task of a forced job.
 pub fn forced_outcome(job: &Job, task: &Task, stage: &dyn Listener) -> Outcome {

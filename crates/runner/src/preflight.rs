@@ -1,8 +1,8 @@
 //! The checks a run makes before any work starts, on the tasks of a resolved job:
 //! every task's parameters valid and a unique fixed point where it starts (the
-//! continuation's `start`, or the task's own values in the forced kinds), then the
-//! forced kinds' own checks ([`crate::forced::preflight`]). `runner check` and a
-//! run make them alike (through [`crate::job::load`]), and a failure names the key
+//! continuation's `start`, or the task's own values in the forced kinds; a forced
+//! cycle start's range is a check of the job file itself, `job::resolve`).
+//! `runner check` and a run make them alike (through [`crate::job::load`]), and a failure names the key
 //! of the file to change, so it is reported with its place like any bad value.
 
 use joint_model::family::Parameter;
@@ -51,9 +51,6 @@ pub fn preflight(job: &Job, tasks: &[Task]) -> Result<(), PreflightError> {
                 message: format!("task {} ({}){at}: {why}", t.id, t.label()),
             });
         }
-    }
-    if job.kind.is_forced() {
-        crate::forced::preflight(job, tasks).map_err(|m| PreflightError::new("forced.start", m))?;
     }
     Ok(())
 }
