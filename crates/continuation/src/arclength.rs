@@ -393,7 +393,8 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
-fn unit(v: &[f64]) -> Vec<f64> {
+/// `v` scaled to unit Euclidean length.
+pub(crate) fn unit(v: &[f64]) -> Vec<f64> {
     let norm = dot(v, v).sqrt();
     v.iter().map(|x| x / norm).collect()
 }

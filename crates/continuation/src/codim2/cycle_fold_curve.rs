@@ -19,7 +19,7 @@ use faer::{Mat, MatMut};
 
 use super::numeric::linearize_by_differences;
 use super::{Codim2Error, TwoParameterFamily};
-use crate::arclength::{Point, Problem, ProblemError};
+use crate::arclength::{unit, Point, Problem, ProblemError};
 use crate::hb::{HarmonicBalance, Layout, Part};
 use crate::linear::DenseLu;
 use crate::periodic::CyclePoint;
@@ -72,20 +72,18 @@ impl<'a, F: TwoParameterFamily + ?Sized> CycleFoldCurve<'a, F> {
         let m = hb.layout().len();
         let mut x: Vec<f64> = fold.coefficients.iter().map(|c| c / scale).collect();
         x.extend([fold.omega, second]);
+        // Borders from generic ones: one bordered solve each way gives the null
+        // vectors of G_y to the accuracy of the located fold.
+        let generic: Vec<f64> = (0..=m).map(|k| 1.0 + 0.1 * k as f64).collect();
         let mut curve = Self {
             family,
             hb,
-            right_border: vec![0.0; m + 1],
-            left_border: vec![0.0; m + 1],
+            right_border: generic.clone(),
+            left_border: generic,
             lu: DenseLu::new(m + 2),
             jq: Mat::zeros(m, m),
             jw: vec![0.0; m],
         };
-        // Borders from generic ones: one bordered solve each way gives the null
-        // vectors of G_y to the accuracy of the located fold.
-        let generic: Vec<f64> = (0..=m).map(|k| 1.0 + 0.1 * k as f64).collect();
-        curve.right_border.clone_from(&generic);
-        curve.left_border.clone_from(&generic);
         let mut r = vec![0.0; m + 2];
         curve
             .fill(&x, fold.lambda, &mut r)
@@ -169,11 +167,6 @@ impl<'a, F: TwoParameterFamily + ?Sized> CycleFoldCurve<'a, F> {
         self.lu.solve_in_place(&mut rhs);
         Ok(rhs)
     }
-}
-
-fn unit(v: &[f64]) -> Vec<f64> {
-    let norm = v.iter().map(|x| x * x).sum::<f64>().sqrt();
-    v.iter().map(|x| x / norm).collect()
 }
 
 /// The largest first-harmonic amplitude `sqrt(a_1^2 + b_1^2)` over the coordinates.

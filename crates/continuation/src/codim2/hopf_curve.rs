@@ -118,7 +118,7 @@ impl<'a, F: TwoParameterFamily + ?Sized> HopfCurve<'a, F> {
         let n = self.dofs;
         let mut kt = vec![0.0; n * n];
         sys.tangent_stiffness(&point.rest, &mut kt);
-        let zero_hopf = determinant(&kt, n);
+        let zero_hopf = faer::MatRef::from_row_major_slice(&kt, n, n).determinant();
         Ok(HopfCurveTests {
             lyapunov: first_lyapunov_coefficient(&sys, &point.rest)?,
             bogdanov_takens: point.omega,
@@ -163,35 +163,6 @@ impl<'a, F: TwoParameterFamily + ?Sized> HopfCurve<'a, F> {
         r[3 * n + 1] = normal.im;
         Ok(())
     }
-}
-
-/// `det` of the row-major `n x n` matrix `a`, by Gaussian elimination with
-/// partial pivoting.
-fn determinant(a: &[f64], n: usize) -> f64 {
-    let mut m = a.to_vec();
-    let mut det = 1.0;
-    for k in 0..n {
-        let p = (k..n)
-            .max_by(|&i, &j| m[i * n + k].abs().total_cmp(&m[j * n + k].abs()))
-            .unwrap_or(k);
-        if m[p * n + k] == 0.0 {
-            return 0.0;
-        }
-        if p != k {
-            for j in 0..n {
-                m.swap(k * n + j, p * n + j);
-            }
-            det = -det;
-        }
-        det *= m[k * n + k];
-        for i in k + 1..n {
-            let f = m[i * n + k] / m[k * n + k];
-            for j in k..n {
-                m[i * n + j] -= f * m[k * n + j];
-            }
-        }
-    }
-    det
 }
 
 impl<F: TwoParameterFamily + ?Sized> Problem for HopfCurve<'_, F> {
