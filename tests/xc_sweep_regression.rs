@@ -73,13 +73,19 @@ fn xc_sweep_matches_the_golden_boundaries_and_regions() {
         text(&cmp)
     );
 
-    // What `runner golden` writes of this run reads back as the same quantities.
-    let regenerated = runner(&["golden", out.to_str().unwrap()]);
-    assert_eq!(regenerated.status.code(), Some(0), "{}", text(&regenerated));
-    let fresh = out.join("fresh.toml");
-    std::fs::write(&fresh, &regenerated.stdout).unwrap();
-    let cmp = runner(&["compare", out.to_str().unwrap(), fresh.to_str().unwrap()]);
-    assert_eq!(cmp.status.code(), Some(0), "{}", text(&cmp));
+    // The cycle branch ends where it returns to the equilibrium: at the second
+    // Hopf point located on the equilibrium branch, to the runner's return
+    // tolerance (the return is extrapolated from the last step, not located).
+    let special = Csv::read(&out.join("special_points.csv"));
+    let hopf: Vec<f64> = special
+        .rows_where("kind", "hopf")
+        .iter()
+        .map(|r| special.number(r, "parameter"))
+        .collect();
+    let back = special.rows_where("kind", "return_to_equilibrium");
+    assert_eq!(back.len(), 1);
+    let back = special.number(back[0], "parameter");
+    assert!((back - hopf[1]).abs() < 1e-3, "{back} vs {}", hopf[1]);
 
     // A boundary moved by 1e-3 (ten tolerances) is reported, and fails.
     let golden_text = std::fs::read_to_string(&golden_file).unwrap();
