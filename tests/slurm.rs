@@ -10,13 +10,14 @@
 
 mod common;
 
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::sync::Mutex;
 use std::thread::sleep;
 use std::time::{Duration, Instant};
 
-use common::{repo, run_ok, runner, scratch};
+use common::{repo, run_ok, runner, scratch, tables};
 
 /// The cluster tests take turns: on a two-core node, two runs at once only queue
 /// behind each other.
@@ -153,28 +154,11 @@ fn submit(job: &Path, shards: &str, out: &Path) -> (String, String) {
     (id("array job "), id("merge job "))
 }
 
-/// The CSV tables of a results folder by name.
-fn tables(dir: &Path) -> Vec<(String, Vec<u8>)> {
-    let mut t: Vec<(String, Vec<u8>)> = std::fs::read_dir(dir)
-        .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
-        .flatten()
-        .filter(|e| e.path().extension().is_some_and(|x| x == "csv"))
-        .map(|e| {
-            (
-                e.file_name().to_string_lossy().into_owned(),
-                std::fs::read(e.path()).unwrap(),
-            )
-        })
-        .collect();
-    t.sort();
-    t
-}
-
 /// The merged tables are the local run's, byte for byte, and there are some.
 fn assert_same_tables(local: &Path, merged: &Path, slurm_dir: &Path) {
     let (l, m) = (tables(local), tables(merged));
     assert!(!l.is_empty(), "the local run wrote no table");
-    let names = |t: &[(String, Vec<u8>)]| t.iter().map(|(n, _)| n.clone()).collect::<Vec<_>>();
+    let names = |t: &BTreeMap<String, Vec<u8>>| t.keys().cloned().collect::<Vec<_>>();
     assert_eq!(names(&l), names(&m), "tables\n{}", logs(slurm_dir));
     for ((name, a), (_, b)) in l.iter().zip(&m) {
         assert!(a == b, "{name} differs from the local run's");
