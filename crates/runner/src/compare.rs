@@ -128,35 +128,31 @@ pub fn compare(new: &Golden, golden: &Golden, overrides: &Overrides) -> Vec<Row>
         let names: BTreeSet<&String> = n.quantities.keys().chain(g.quantities.keys()).collect();
         for name in names {
             let (gv, nv) = (g.quantities.get(name), n.quantities.get(name));
-            match (gv, nv) {
-                (Some(Values::Labels(a)), Some(Values::Labels(b))) => {
-                    labels(&mut rows, id, name, a, b)
-                }
-                (Some(Values::Labels(a)), None) => labels(&mut rows, id, name, a, &[]),
-                (None, Some(Values::Labels(b))) => labels(&mut rows, id, name, &[], b),
-                // An empty list reads back as numbers: it matches labels too.
-                (Some(Values::Labels(a)), Some(Values::Numbers(b))) if b.is_empty() => {
-                    labels(&mut rows, id, name, a, &[])
-                }
-                (Some(Values::Numbers(a)), Some(Values::Labels(b))) if a.is_empty() => {
-                    labels(&mut rows, id, name, &[], b)
-                }
-                (Some(Values::Labels(a)), Some(Values::Numbers(b))) => {
-                    let b: Vec<String> = b.iter().map(|x| x.to_string()).collect();
-                    labels(&mut rows, id, name, a, &b)
-                }
-                _ => {
-                    let as_numbers = |v: Option<&Values>| match v {
-                        Some(Values::Numbers(x)) => x.clone(),
-                        _ => Vec::new(),
-                    };
-                    let tol = overrides.of(name, golden, new);
-                    numbers(&mut rows, id, name, &as_numbers(gv), &as_numbers(nv), tol);
-                }
+            let labelled = |v: Option<&Values>| matches!(v, Some(Values::Labels(_)));
+            if labelled(gv) || labelled(nv) {
+                // Compared as labels when either side is: numbers (an empty list
+                // reads back as numbers) as their text.
+                labels(&mut rows, id, name, &as_labels(gv), &as_labels(nv));
+            } else {
+                let as_numbers = |v: Option<&Values>| match v {
+                    Some(Values::Numbers(x)) => x.clone(),
+                    _ => Vec::new(),
+                };
+                let tol = overrides.of(name, golden, new);
+                numbers(&mut rows, id, name, &as_numbers(gv), &as_numbers(nv), tol);
             }
         }
     }
     rows
+}
+
+/// A quantity's values as labels (numbers as their text; none when absent).
+fn as_labels(v: Option<&Values>) -> Vec<String> {
+    match v {
+        Some(Values::Labels(x)) => x.clone(),
+        Some(Values::Numbers(x)) => x.iter().map(|n| n.to_string()).collect(),
+        None => Vec::new(),
+    }
 }
 
 fn numbers(
