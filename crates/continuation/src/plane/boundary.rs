@@ -38,6 +38,10 @@ pub enum Measure {
         /// The largest first-harmonic amplitude: goes to zero where the curve ends
         /// on a Hopf curve (at a Bautin point).
         amplitude: f64,
+        /// The fold's quadratic normal-form coefficient
+        /// ([`crate::codim2::CycleFoldTests::cusp`]): changes sign at a cusp;
+        /// `None` where it cannot be computed.
+        cusp: Option<f64>,
     },
 }
 
@@ -73,6 +77,10 @@ pub enum Codim2Kind {
     /// A fold-of-cycles curve shrinks onto a Hopf curve (its cycles reach zero
     /// amplitude): its end at a Bautin point.
     FoldMeetsHopf,
+    /// Cusp of a fold-of-cycles curve: the fold's quadratic normal-form
+    /// coefficient changes sign, where two fold branches of the curve meet
+    /// (the projection on the plane turns back, both tangent components vanish).
+    Cusp,
 }
 
 impl Codim2Kind {
@@ -85,6 +93,7 @@ impl Codim2Kind {
             Codim2Kind::TurnFirst => "turn_first",
             Codim2Kind::TurnSecond => "turn_second",
             Codim2Kind::FoldMeetsHopf => "fold_meets_hopf",
+            Codim2Kind::Cusp => "cusp",
         }
     }
 }
@@ -97,7 +106,8 @@ pub struct Codim2Point {
     /// Where, with the curve's quantities there.
     pub point: BoundaryPoint,
     /// The defining coefficient there (the test function that vanishes: `l1`,
-    /// `w`, `det K_t`, a tangent component, or the cycle amplitude).
+    /// `w`, `det K_t`, a tangent component, the cycle amplitude, or the
+    /// fold's quadratic coefficient).
     pub coefficient: f64,
     /// The ids of the curves that meet there (the curve it was found on first).
     pub curves: Vec<usize>,

@@ -1,6 +1,7 @@
 //! The two kinds of boundary on the plane tracer: the codim2 module's extended
 //! systems ([`HopfCurve`], [`CycleFoldCurve`]) read as plane points, and the
-//! test functions of the codimension-two points and turns met along each.
+//! test functions of the codimension-two points (Bautin, Bogdanov-Takens,
+//! zero-Hopf; cusps of fold curves) and turns met along each.
 
 use super::boundary::{BoundaryPoint, Codim2Kind, Measure};
 use super::trace::{BoundaryProblem, SignChange};
@@ -38,8 +39,16 @@ impl<F: TwoParameterFamily + ?Sized> BoundaryProblem for HopfCurve<'_, F> {
 }
 
 impl<F: TwoParameterFamily + ?Sized> BoundaryProblem for CycleFoldCurve<'_, F> {
+    /// The point with its amplitude and cusp coefficient; a failing cusp
+    /// coefficient is left out (the curve goes on), a model failing at the
+    /// parameters ends it.
     fn boundary_point(&mut self, p: &Point) -> Result<BoundaryPoint, ProblemError> {
         let c = self.point(p);
+        let cusp = match self.tests(&c) {
+            Ok(t) => Some(t.cusp),
+            Err(Codim2Error::Family(e)) => return Err(e.into()),
+            Err(_) => None,
+        };
         Ok(BoundaryPoint {
             first: c.first,
             second: c.second,
@@ -47,6 +56,7 @@ impl<F: TwoParameterFamily + ?Sized> BoundaryProblem for CycleFoldCurve<'_, F> {
             turning: c.turning,
             measure: Measure::CycleFold {
                 amplitude: c.amplitude,
+                cusp,
             },
         })
     }
@@ -103,8 +113,16 @@ pub(crate) fn hopf_events() -> Vec<SignChange> {
     events
 }
 
-/// The events of a fold-of-cycles curve: its turns (its end on a Hopf curve is
-/// a stop of the walk).
+/// The events of a fold-of-cycles curve: its cusps (the quadratic coefficient
+/// through zero) and its turns (its end on a Hopf curve is a stop of the walk).
 pub(crate) fn fold_events() -> Vec<SignChange> {
-    TURNS.into()
+    let mut events = vec![SignChange {
+        kind: Codim2Kind::Cusp,
+        test: |p| match p.measure {
+            Measure::CycleFold { cusp, .. } => cusp,
+            Measure::Hopf { .. } => None,
+        },
+    }];
+    events.extend(TURNS);
+    events
 }

@@ -170,7 +170,10 @@ mod tests {
                     second,
                     omega: 1.0,
                     turning: [0.0; 2],
-                    measure: Measure::CycleFold { amplitude: 1.0 },
+                    measure: Measure::CycleFold {
+                        amplitude: 1.0,
+                        cusp: None,
+                    },
                 })
                 .collect(),
             crossings: Vec::new(),

@@ -111,7 +111,7 @@ impl<P: BoundaryProblem> Branch for Walk<'_, P> {
         if !self.window.contains(b.first, b.second) {
             return Some(Stop { end, found: None });
         }
-        if let Measure::CycleFold { amplitude } = a.measure {
+        if let Measure::CycleFold { amplitude, .. } = a.measure {
             if amplitude < self.settings.shrink_amplitude * self.settings.scale {
                 let found = Some(Found::OnHopf(*a));
                 return Some(Stop { end, found });
@@ -362,7 +362,7 @@ pub(crate) fn trace<P: BoundaryProblem>(
                 kind: Codim2Kind::FoldMeetsHopf,
                 point,
                 coefficient: match point.measure {
-                    Measure::CycleFold { amplitude } => amplitude,
+                    Measure::CycleFold { amplitude, .. } => amplitude,
                     Measure::Hopf { .. } => 0.0,
                 },
                 curves: Vec::new(),

@@ -73,6 +73,7 @@ impl Study for RegionMap {
                 "l1",
                 "zero_hopf",
                 "amplitude",
+                "cusp",
                 "tangent_x",
                 "tangent_y",
                 "harmonics",
