@@ -4,23 +4,28 @@
 //! 1.490), where the fold's quadratic normal-form coefficient (the `cusp` test of
 //! `CycleFoldCurve::tests`) changes sign, and runs on up to the Bautin point on
 //! the Hopf curve. Checked against 1-D harmonic-balance studies along xc at fixed
-//! yc, started from the cusp's cycle: 0.01 above the cusp the branch has a pair of
-//! folds less than 0.005 apart (the S-shape between the two fold curves that leave
-//! the cusp, measured 0.0008 apart, ~0.009 to the left of the cusp as the curves'
-//! common tangent predicts), 0.01 below no such pair. (Both branches also turn
-//! at two more folds ~0.014 apart to the right, xc ~ -1.039 and -1.026 above,
-//! -1.027 and -1.012 below: a pair of another fold curve crossing both lines,
-//! not born at this cusp.)
+//! yc, started from the cusp's cycle, 0.01 above and below the cusp: every fold
+//! they locate lies on a fold curve traced by `continuation::plane` from them
+//! (within 1e-6 in xc), and those curves are identified. The curve through the
+//! cusp (where the plane tracer locates a `cusp` within 1e-6 of the bisection
+//! here) gives two folds above (the S-shape between its two branches leaving the
+//! cusp, ~0.0008 apart) and none below. The other two folds on each line (xc ~
+//! -1.039 and -1.026 above, -1.027 and -1.012 below) are the closed fold curve of
+//! the map (an isola of folds that closes in the window, with its own two cusps
+//! near (-1.3155, 1.9339) and (-0.8627, 1.2003)), not born at this cusp.
 
 mod plane;
 
 use continuation::arclength::{Point, Settings, Tracker};
 use continuation::codim2::{CycleFoldCurve, CycleFoldPoint};
 use continuation::periodic::{
-    branch_from_point, solve_cycle, FloquetMethod, PeriodicSettings, PhaseCondition, SpecialKind,
+    branch_from_point, solve_cycle, CyclePoint, FloquetMethod, PeriodicSettings, PhaseCondition,
+    SpecialKind,
 };
+use continuation::plane::{Atlas, Boundary, Codim2Kind, CurveEnd, FoldSeed, SeedLine, Window};
 use joint_model::family::{Coordinates, JointFamily2};
-use plane::{hb_branch, line_study, plane, ro, HARMONICS, XC};
+use joint_model::NormalizedParams;
+use plane::{hb_branch, line_study, plane, ro, trace_map, HARMONICS, XC, YC};
 
 fn relative() -> JointFamily2 {
     JointFamily2 {
@@ -87,8 +92,8 @@ fn cusp() -> CycleFoldPoint {
 
 /// The folds within `WINDOW` in xc of `xc` of the 1-D branch along xc at `yc`
 /// through the cycle solved at `xc + START` from the guess `guess` (both
-/// directions).
-fn folds_near(yc: f64, xc: f64, guess: &CycleFoldPoint) -> Vec<f64> {
+/// directions), in increasing xc.
+fn folds_near(yc: f64, xc: f64, guess: &CycleFoldPoint) -> Vec<CyclePoint> {
     let family = relative().line(yc);
     let settings = PeriodicSettings {
         harmonics: HARMONICS,
@@ -114,7 +119,7 @@ fn folds_near(yc: f64, xc: f64, guess: &CycleFoldPoint) -> Vec<f64> {
         &settings,
     )
     .unwrap();
-    let mut folds: Vec<f64> = [false, true]
+    let mut folds: Vec<CyclePoint> = [false, true]
         .into_iter()
         .flat_map(|forward| {
             branch_from_point(&family, &start, forward, &settings)
@@ -122,9 +127,9 @@ fn folds_near(yc: f64, xc: f64, guess: &CycleFoldPoint) -> Vec<f64> {
                 .special
         })
         .filter(|s| s.kind == SpecialKind::Fold)
-        .map(|s| s.lambda)
+        .filter_map(|s| s.point)
         .collect();
-    folds.sort_by(f64::total_cmp);
+    folds.sort_by(|a, b| a.lambda.total_cmp(&b.lambda));
     folds
 }
 
@@ -138,8 +143,66 @@ const WINDOW: f64 = 0.05;
 /// near a fold, where xc cannot parametrize the branch.
 const START: f64 = 0.02;
 
+/// The reference window of the map.
+const MAP: Window = Window {
+    first: [XC.0, XC.1],
+    second: [YC.0, YC.1],
+};
+
+/// The fold curves through the folds of the 1-D studies on the lines `lines`
+/// (each `(yc, folds)`), traced over the map's window with their crossings of
+/// those lines located.
+fn fold_curves(lines: &[(f64, Vec<CyclePoint>)]) -> Atlas {
+    let seeds: Vec<SeedLine> = lines
+        .iter()
+        .map(|(yc, folds)| SeedLine {
+            second: *yc,
+            folds: folds
+                .iter()
+                .map(|cycle| FoldSeed {
+                    cycle: cycle.clone(),
+                    harmonics: HARMONICS,
+                })
+                .collect(),
+            ..SeedLine::default()
+        })
+        .collect();
+    trace_map(NormalizedParams::reference(), MAP, &seeds, &[])
+}
+
+/// The crossings of the line `yc` by `curve` within `WINDOW` of `xc`, in
+/// increasing xc.
+fn crossings_near(curve: &Boundary, yc: f64, xc: f64) -> Vec<f64> {
+    let mut xs: Vec<f64> = curve
+        .crossings
+        .iter()
+        .filter(|c| c.line == yc && (c.first - xc).abs() < WINDOW)
+        .map(|c| c.first)
+        .collect();
+    xs.sort_by(f64::total_cmp);
+    xs
+}
+
+/// The cusps located on `curve`.
+fn cusps(atlas: &Atlas, curve: &Boundary) -> Vec<(f64, f64)> {
+    atlas
+        .codim2
+        .iter()
+        .filter(|c| c.kind == Codim2Kind::Cusp && c.curves == [curve.id])
+        .map(|c| (c.point.first, c.point.second))
+        .collect()
+}
+
+/// Both lists have the same length and agree pairwise within 1e-6.
+fn assert_same(found: &[f64], traced: &[f64], what: &str) {
+    assert_eq!(found.len(), traced.len(), "{what}: {found:?} vs {traced:?}");
+    for (a, b) in found.iter().zip(traced) {
+        assert!((a - b).abs() < 1e-6, "{what}: {found:?} vs {traced:?}");
+    }
+}
+
 #[test]
-fn an_s_pair_of_folds_above_the_cusp_and_none_below() {
+fn two_folds_of_the_cusp_curve_above_the_cusp_and_none_below() {
     let c = cusp();
     // The quadratic coefficient vanishes where the curve's projection on the plane
     // turns back: its tangent there has (almost) no component in the plane.
@@ -152,23 +215,64 @@ fn an_s_pair_of_folds_above_the_cusp_and_none_below() {
     );
     assert!((c.first + 1.055).abs() < 0.02 && (c.second - 1.49).abs() < 0.02);
     let delta = 0.01;
-    let above = folds_near(c.second + delta, c.first, &c);
-    let below = folds_near(c.second - delta, c.first, &c);
+    let (up, down) = (c.second + delta, c.second - delta);
+    let above = folds_near(up, c.first, &c);
+    let below = folds_near(down, c.first, &c);
+    let xs = |f: &[CyclePoint]| f.iter().map(|p| p.lambda).collect::<Vec<f64>>();
+    let (above_xs, below_xs) = (xs(&above), xs(&below));
     eprintln!(
-        "cusp at xc {} yc {}: folds above {above:?}, below {below:?}",
+        "cusp at xc {} yc {}: folds above {above_xs:?}, below {below_xs:?}",
         c.first, c.second
     );
-    let pairs = |folds: &[f64]| -> Vec<f64> {
-        folds
-            .windows(2)
-            .filter(|w| w[1] - w[0] < PAIR)
-            .map(|w| 0.5 * (w[0] + w[1]))
-            .collect()
+    let atlas = fold_curves(&[(up, above), (down, below)]);
+    assert!(atlas.failures.is_empty(), "{:?}", atlas.failures);
+    // Every fold the 1-D studies locate is a crossing of a traced curve, and
+    // every traced crossing near the cusp is a located fold.
+    for (yc, found) in [(up, &above_xs), (down, &below_xs)] {
+        let mut traced: Vec<f64> = atlas
+            .curves
+            .iter()
+            .flat_map(|curve| crossings_near(curve, yc, c.first))
+            .collect();
+        traced.sort_by(f64::total_cmp);
+        assert_same(found, &traced, &format!("folds at yc = {yc}"));
+    }
+    // The curve through the cusp: the plane tracer locates it there too.
+    let through = |curve: &&Boundary| {
+        cusps(&atlas, curve)
+            .iter()
+            .any(|&(x, y)| (x - c.first).abs() < 1e-6 && (y - c.second).abs() < 1e-6)
     };
-    let s = pairs(&above);
-    assert_eq!(s.len(), 1, "above: {above:?}");
-    assert!((s[0] - c.first).abs() < 0.02, "above: {above:?}");
-    assert!(pairs(&below).is_empty(), "below: {below:?}");
+    let on_cusp: Vec<&Boundary> = atlas.curves.iter().filter(through).collect();
+    assert_eq!(on_cusp.len(), 1, "cusps {:?}", atlas.codim2);
+    let cusp_curve = on_cusp[0];
+    let pair = crossings_near(cusp_curve, up, c.first);
+    assert_eq!(pair.len(), 2, "above: {above_xs:?}, cusp curve {pair:?}");
+    assert!(pair[1] - pair[0] < PAIR && (pair[0] - c.first).abs() < 0.02);
+    let none = crossings_near(cusp_curve, down, c.first);
+    assert!(none.is_empty(), "below: {below_xs:?}, cusp curve {none:?}");
+    // The other folds: one closed fold curve, with two cusps of its own far away.
+    let others: Vec<&Boundary> = atlas
+        .curves
+        .iter()
+        .filter(|curve| curve.id != cusp_curve.id)
+        .filter(|curve| {
+            !crossings_near(curve, up, c.first).is_empty()
+                || !crossings_near(curve, down, c.first).is_empty()
+        })
+        .collect();
+    assert_eq!(others.len(), 1, "curves {:?}", atlas.curves.len());
+    let isola = others[0];
+    assert_eq!(isola.ends, [CurveEnd::Closed, CurveEnd::Closed]);
+    assert_eq!(crossings_near(isola, up, c.first).len(), 2);
+    assert_eq!(crossings_near(isola, down, c.first).len(), 2);
+    let mut own = cusps(&atlas, isola);
+    own.sort_by(|a, b| a.1.total_cmp(&b.1));
+    eprintln!("the closed fold curve {}: cusps {own:?}", isola.id);
+    assert_eq!(own.len(), 2, "{own:?}");
+    for ((x, y), (x0, y0)) in own.iter().zip([(-0.8627, 1.2003), (-1.3155, 1.9339)]) {
+        assert!((x - x0).abs() < 1e-3 && (y - y0).abs() < 1e-3, "{own:?}");
+    }
 }
 
 /// Two folds closer than this in xc are the S-shape of a nearby cusp.

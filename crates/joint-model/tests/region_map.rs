@@ -12,13 +12,9 @@ use std::sync::OnceLock;
 
 use continuation::equilibrium::{BranchEnd, HopfPoint};
 use continuation::periodic::{PeriodicBranch, SpecialKind};
-use continuation::plane::{
-    trace_boundaries, Atlas, AtlasSettings, BoundaryKind, Codim2Kind, CurveEnd, FoldSeed, Plane,
-    SeedLine, TraceSettings, Window,
-};
-use joint_model::family::{Coordinates, JointFamily2};
+use continuation::plane::{Atlas, BoundaryKind, Codim2Kind, CurveEnd, FoldSeed, SeedLine, Window};
 use joint_model::{Linearization, NormalizedParams};
-use plane::{hb_branch, line_study, plane, ro, HARMONICS, XC, YC};
+use plane::{hb_branch, line_study, trace_map, HARMONICS, XC, YC};
 
 /// The lines of yc that are not seeds, where 1-D studies check the map.
 const CHECKS: [f64; 2] = [1.75, 2.5];
@@ -60,11 +56,6 @@ fn folds(cycles: &[PeriodicBranch]) -> Vec<f64> {
 fn atlas() -> &'static Atlas {
     static ATLAS: OnceLock<Atlas> = OnceLock::new();
     ATLAS.get_or_init(|| {
-        let equilibria = plane();
-        let cycles = JointFamily2 {
-            coordinates: Coordinates::Relative,
-            ..plane()
-        };
         let seeds: Vec<SeedLine> = WINDOW
             .seed_lines(5)
             .into_iter()
@@ -84,22 +75,11 @@ fn atlas() -> &'static Atlas {
                     second: yc,
                     hopf,
                     folds,
+                    tori: Vec::new(),
                 }
             })
             .collect();
-        let settings = AtlasSettings {
-            trace: TraceSettings {
-                scale: ro(),
-                ..TraceSettings::default()
-            },
-            check_lines: CHECKS.to_vec(),
-            ..AtlasSettings::default()
-        };
-        let plane = Plane {
-            equilibria: &equilibria,
-            cycles: &cycles,
-        };
-        trace_boundaries(plane, WINDOW, &seeds, &settings)
+        trace_map(NormalizedParams::reference(), WINDOW, &seeds, &CHECKS)
     })
 }
 

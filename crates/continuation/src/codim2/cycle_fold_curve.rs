@@ -17,7 +17,7 @@
 
 use faer::{Mat, MatMut};
 
-use super::numeric::linearize_by_differences;
+use super::numeric::{linearize_by_differences, second_parameter_direction};
 use super::{Codim2Error, TwoParameterFamily};
 use crate::arclength::{unit, Point, Problem, ProblemError};
 use crate::hb::{HarmonicBalance, Layout, Part};
@@ -118,9 +118,7 @@ impl<'a, F: TwoParameterFamily + ?Sized> CycleFoldCurve<'a, F> {
     /// correct at fixed `second` and head towards growing (`up`) or falling `second`.
     pub fn direction(&self, up: bool) -> Vec<f64> {
         let m = self.hb.layout().len();
-        let mut d = vec![0.0; m + 3];
-        d[m + 1] = if up { 1.0 } else { -1.0 };
-        d
+        second_parameter_direction(m + 3, m + 1, up)
     }
 
     /// The curve point of a tracker point.

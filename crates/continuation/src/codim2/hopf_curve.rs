@@ -16,7 +16,7 @@
 use faer::{c64, MatMut};
 
 use super::lyapunov::{first_lyapunov_coefficient, FirstLyapunov};
-use super::numeric::linearize_by_differences;
+use super::numeric::{linearize_by_differences, second_parameter_direction};
 use super::{Codim2Error, TwoParameterFamily};
 use crate::arclength::{Point, Problem, ProblemError};
 use crate::equilibrium::HopfPoint;
@@ -92,9 +92,7 @@ impl<'a, F: TwoParameterFamily + ?Sized> HopfCurve<'a, F> {
     /// The direction (length `3N + 3`) that makes [`crate::arclength::Tracker::start`]
     /// correct at fixed `second` and head towards growing (`up`) or falling `second`.
     pub fn direction(&self, up: bool) -> Vec<f64> {
-        let mut d = vec![0.0; 3 * self.dofs + 3];
-        d[3 * self.dofs + 1] = if up { 1.0 } else { -1.0 };
-        d
+        second_parameter_direction(3 * self.dofs + 3, 3 * self.dofs + 1, up)
     }
 
     /// The curve point of a tracker point.

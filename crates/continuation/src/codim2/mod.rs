@@ -4,7 +4,8 @@
 //! zero-Hopf) and of the curve's turning points in either parameter; and curves
 //! of folds of harmonic-balance cycles, with the test functions of their cusps
 //! (the fold's quadratic normal-form coefficient) and of their ends at Bautin
-//! points (zero amplitude).
+//! points (zero amplitude); and curves of torus (Neimark-Sacker) points of
+//! harmonic-balance cycles, on Hill's pencil.
 //!
 //! The curves are [`crate::arclength::Problem`]s: the first parameter is the
 //! tracked one, the second is an unknown, so a curve turns freely in both.
@@ -17,12 +18,14 @@ mod expansion;
 mod hopf_curve;
 mod lyapunov;
 mod numeric;
+mod torus_curve;
 
 pub use cycle_fold_curve::{CycleFoldCurve, CycleFoldPoint, CycleFoldTests};
 pub use error::Codim2Error;
 pub use expansion::{LocalExpansion, PolynomialExpansion};
 pub use hopf_curve::{HopfCurve, HopfCurvePoint, HopfCurveTests};
 pub use lyapunov::{first_lyapunov_coefficient, lyapunov_of_expansion, FirstLyapunov};
+pub use torus_curve::{TorusCurve, TorusPoint};
 
 use crate::family::FamilyError;
 use crate::polynomial::PolynomialSystem;

@@ -105,3 +105,13 @@ pub(crate) fn linearize_by_differences<P: Problem + ?Sized>(
     }
     Ok(())
 }
+
+/// The start direction of a curve whose unknowns (and tracked parameter) number
+/// `len`, with the second parameter at `second`: a unit step in the second
+/// parameter alone, so that [`crate::arclength::Tracker::start`] corrects at fixed
+/// second parameter and heads towards growing (`up`) or falling values of it.
+pub(crate) fn second_parameter_direction(len: usize, second: usize, up: bool) -> Vec<f64> {
+    let mut d = vec![0.0; len];
+    d[second] = if up { 1.0 } else { -1.0 };
+    d
+}

@@ -1,14 +1,15 @@
 //! Every boundary through the seeds of a window: a Hopf curve from every Hopf
-//! point and a fold-of-cycles curve from every cycle fold of the seed lines,
+//! point, a fold-of-cycles curve from every cycle fold and a torus curve from
+//! every torus point of the seed lines,
 //! each traced once (a seed that lies on a curve already traced is skipped), and
 //! the codimension-two points of all of them with the curves that meet there.
 
 use super::boundary::{Boundary, BoundaryKind, Codim2Kind, Codim2Point};
-use super::curves::{fold_events, hopf_events};
+use super::curves::{fold_events, hopf_events, torus_events};
 use super::seeds::SeedLine;
 use super::trace::{trace, TraceError, TraceSettings, Traced};
 use super::window::Window;
-use crate::codim2::{CycleFoldCurve, HopfCurve, TwoParameterFamily};
+use crate::codim2::{CycleFoldCurve, HopfCurve, TorusCurve, TwoParameterFamily};
 
 /// The model in the plane, in the two forms the curves need.
 #[derive(Clone, Copy)]
@@ -64,7 +65,8 @@ pub struct SeedFailure {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Atlas {
     /// The curves, ids 1, 2, ... in the order traced (seed lines in order, on
-    /// each the Hopf points, then the folds, each in increasing first parameter).
+    /// each the Hopf points, then the folds, then the torus points, each in
+    /// increasing first parameter).
     pub curves: Vec<Boundary>,
     /// Their codimension-two points and turns, curve by curve in order along it.
     pub codim2: Vec<Codim2Point>,
@@ -110,6 +112,7 @@ pub fn trace_boundaries(
     };
     let hopf_events = hopf_events();
     let fold_events = fold_events();
+    let torus_events = torus_events();
     for line in lines {
         let second = line.second;
         for h in &line.hopf {
@@ -128,24 +131,40 @@ pub fn trace_boundaries(
             );
             add(&mut atlas, BoundaryKind::Hopf, (h.lambda, second), traced);
         }
-        for f in &line.folds {
-            let harmonics = Some(f.harmonics);
-            let first = f.cycle.lambda;
-            if known(&atlas, BoundaryKind::CycleFold, harmonics, second, first) {
-                continue;
+        let cycle_seeds = [
+            (BoundaryKind::CycleFold, &line.folds, &fold_events),
+            (BoundaryKind::Torus, &line.tori, &torus_events),
+        ];
+        for (kind, seeds, events) in cycle_seeds {
+            for f in seeds {
+                let harmonics = Some(f.harmonics);
+                let first = f.cycle.lambda;
+                if known(&atlas, kind, harmonics, second, first) {
+                    continue;
+                }
+                let (cycle, n) = (&f.cycle, f.harmonics);
+                let traced = match kind {
+                    BoundaryKind::Torus => trace(
+                        || TorusCurve::start(plane.cycles, cycle, second, n, s.scale),
+                        kind,
+                        harmonics,
+                        window,
+                        &crossing_lines,
+                        events,
+                        s,
+                    ),
+                    _ => trace(
+                        || CycleFoldCurve::start(plane.cycles, cycle, second, n, s.scale),
+                        kind,
+                        harmonics,
+                        window,
+                        &crossing_lines,
+                        events,
+                        s,
+                    ),
+                };
+                add(&mut atlas, kind, (first, second), traced);
             }
-            let start =
-                || CycleFoldCurve::start(plane.cycles, &f.cycle, second, f.harmonics, s.scale);
-            let traced = trace(
-                start,
-                BoundaryKind::CycleFold,
-                harmonics,
-                window,
-                &crossing_lines,
-                &fold_events,
-                s,
-            );
-            add(&mut atlas, BoundaryKind::CycleFold, (first, second), traced);
         }
     }
     meet(&mut atlas, window, settings.meeting);

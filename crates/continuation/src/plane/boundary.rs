@@ -9,6 +9,9 @@ pub enum BoundaryKind {
     Hopf,
     /// Folds (saddle-nodes) of harmonic-balance cycles.
     CycleFold,
+    /// Torus (Neimark-Sacker) points of harmonic-balance cycles (a pair of
+    /// multipliers on the unit circle).
+    Torus,
 }
 
 impl BoundaryKind {
@@ -17,6 +20,7 @@ impl BoundaryKind {
         match self {
             BoundaryKind::Hopf => "hopf",
             BoundaryKind::CycleFold => "cycle_fold",
+            BoundaryKind::Torus => "torus",
         }
     }
 }
@@ -42,6 +46,12 @@ pub enum Measure {
         /// ([`crate::codim2::CycleFoldTests::cusp`]): changes sign at a cusp;
         /// `None` where it cannot be computed.
         cusp: Option<f64>,
+    },
+    /// A torus curve point.
+    Torus {
+        /// The angle `theta` in `[0, pi]` of the critical multipliers
+        /// `e^(+-i theta)`.
+        angle: f64,
     },
 }
 

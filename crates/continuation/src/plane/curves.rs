@@ -1,12 +1,12 @@
-//! The two kinds of boundary on the plane tracer: the codim2 module's extended
-//! systems ([`HopfCurve`], [`CycleFoldCurve`]) read as plane points, and the
-//! test functions of the codimension-two points (Bautin, Bogdanov-Takens,
-//! zero-Hopf; cusps of fold curves) and turns met along each.
+//! The kinds of boundary on the plane tracer: the codim2 module's extended
+//! systems ([`HopfCurve`], [`CycleFoldCurve`], [`TorusCurve`]) read as plane
+//! points, and the test functions of the codimension-two points (Bautin,
+//! Bogdanov-Takens, zero-Hopf; cusps of fold curves) and turns met along each.
 
 use super::boundary::{BoundaryPoint, Codim2Kind, Measure};
 use super::trace::{BoundaryProblem, SignChange};
 use crate::arclength::{Point, ProblemError};
-use crate::codim2::{Codim2Error, CycleFoldCurve, HopfCurve, TwoParameterFamily};
+use crate::codim2::{Codim2Error, CycleFoldCurve, HopfCurve, TorusCurve, TwoParameterFamily};
 
 impl<F: TwoParameterFamily + ?Sized> BoundaryProblem for HopfCurve<'_, F> {
     /// The point with `l1` and `det K_t`; a failing normal form leaves them
@@ -66,6 +66,23 @@ impl<F: TwoParameterFamily + ?Sized> BoundaryProblem for CycleFoldCurve<'_, F> {
     }
 }
 
+impl<F: TwoParameterFamily + ?Sized> BoundaryProblem for TorusCurve<'_, F> {
+    fn boundary_point(&mut self, p: &Point) -> Result<BoundaryPoint, ProblemError> {
+        let c = self.point(p);
+        Ok(BoundaryPoint {
+            first: c.first,
+            second: c.second,
+            omega: c.omega,
+            turning: c.turning,
+            measure: Measure::Torus { angle: c.angle },
+        })
+    }
+
+    fn start_direction(&self, up: bool) -> Vec<f64> {
+        self.direction(up)
+    }
+}
+
 fn turn_first(p: &BoundaryPoint) -> Option<f64> {
     Some(p.turning[0])
 }
@@ -94,7 +111,7 @@ pub(crate) fn hopf_events() -> Vec<SignChange> {
             kind: Codim2Kind::Bautin,
             test: |p| match p.measure {
                 Measure::Hopf { l1, .. } => l1,
-                Measure::CycleFold { .. } => None,
+                _ => None,
             },
         },
         SignChange {
@@ -105,7 +122,7 @@ pub(crate) fn hopf_events() -> Vec<SignChange> {
             kind: Codim2Kind::ZeroHopf,
             test: |p| match p.measure {
                 Measure::Hopf { zero_hopf, .. } => zero_hopf,
-                Measure::CycleFold { .. } => None,
+                _ => None,
             },
         },
     ];
@@ -120,9 +137,14 @@ pub(crate) fn fold_events() -> Vec<SignChange> {
         kind: Codim2Kind::Cusp,
         test: |p| match p.measure {
             Measure::CycleFold { cusp, .. } => cusp,
-            Measure::Hopf { .. } => None,
+            _ => None,
         },
     }];
     events.extend(TURNS);
     events
+}
+
+/// The events of a torus curve: its turns.
+pub(crate) fn torus_events() -> Vec<SignChange> {
+    TURNS.into()
 }

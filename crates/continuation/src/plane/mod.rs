@@ -1,10 +1,10 @@
 //! Maps in a plane of two parameters: every boundary curve that crosses a window
-//! (Hopf curves of the fixed point, fold-of-cycles curves), traced from the
-//! special points of a few 1-D studies (the seed lines) on the one branch driver,
-//! with their crossings of given lines, their codimension-two points (Bautin,
-//! Bogdanov-Takens, zero-Hopf), their turns, and their ends (the window's edge,
-//! closure, a fold curve shrinking onto a Hopf curve); and the regions of the
-//! window between them ([`Raster`]).
+//! (Hopf curves of the fixed point, fold-of-cycles and torus curves of cycles),
+//! traced from the special points of a few 1-D studies (the seed lines) on the
+//! one branch driver, with their crossings of given lines, their
+//! codimension-two points (Bautin, Bogdanov-Takens, zero-Hopf, cusps), their
+//! turns, and their ends (the window's edge, closure, a fold curve shrinking
+//! onto a Hopf curve); and the regions of the window between them ([`Raster`]).
 //!
 //! Model-agnostic: the model is a [`crate::codim2::TwoParameterFamily`] in two
 //! forms ([`Plane`]), the seeds the special points of the caller's 1-D studies.

@@ -8,7 +8,8 @@
 use crate::equilibrium::{EquilibriumBranch, HopfPoint};
 use crate::periodic::{CyclePoint, PeriodicBranch, SpecialKind};
 
-/// A fold of a cycle branch, with the harmonics of that branch.
+/// A fold (or a torus point) of a cycle branch, with the harmonics of that
+/// branch.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FoldSeed {
     /// The located fold cycle (coordinates of the cycles' family).
@@ -27,30 +28,39 @@ pub struct SeedLine {
     pub hopf: Vec<HopfPoint>,
     /// The folds of its cycle branches.
     pub folds: Vec<FoldSeed>,
+    /// The torus points of its cycle branches.
+    pub tori: Vec<FoldSeed>,
 }
 
 impl SeedLine {
     /// The seeds of a line study at `second`: the Hopf points of `equilibrium`
-    /// and the located folds of `cycles` (each branch with its harmonics).
+    /// and the located folds and torus points of `cycles` (each branch with its
+    /// harmonics).
     pub fn from_branches<'a>(
         second: f64,
         equilibrium: &EquilibriumBranch,
-        cycles: impl IntoIterator<Item = (usize, &'a PeriodicBranch)>,
+        cycles: impl IntoIterator<Item = (usize, &'a PeriodicBranch)> + Clone,
     ) -> Self {
-        let folds = cycles
-            .into_iter()
-            .flat_map(|(harmonics, branch)| {
-                branch
-                    .special
-                    .iter()
-                    .filter(|s| s.kind == SpecialKind::Fold)
-                    .filter_map(move |s| s.point.clone().map(|cycle| FoldSeed { cycle, harmonics }))
-            })
-            .collect();
+        let of_kind = |kind: SpecialKind| -> Vec<FoldSeed> {
+            cycles
+                .clone()
+                .into_iter()
+                .flat_map(|(harmonics, branch)| {
+                    branch
+                        .special
+                        .iter()
+                        .filter(move |s| s.kind == kind)
+                        .filter_map(move |s| {
+                            s.point.clone().map(|cycle| FoldSeed { cycle, harmonics })
+                        })
+                })
+                .collect()
+        };
         Self {
             second,
             hopf: equilibrium.hopf.clone(),
-            folds,
+            folds: of_kind(SpecialKind::Fold),
+            tori: of_kind(SpecialKind::Torus),
         }
     }
 }

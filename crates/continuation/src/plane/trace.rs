@@ -363,7 +363,7 @@ pub(crate) fn trace<P: BoundaryProblem>(
                 point,
                 coefficient: match point.measure {
                     Measure::CycleFold { amplitude, .. } => amplitude,
-                    Measure::Hopf { .. } => 0.0,
+                    _ => 0.0,
                 },
                 curves: Vec::new(),
             }),

@@ -9,6 +9,9 @@ use continuation::equilibrium::{equilibrium_branch, EquilibriumSettings, HopfPoi
 use continuation::periodic::{
     branch_from_hopf, FloquetMethod, PeriodicBranch, PeriodicSettings, PhaseCondition,
 };
+use continuation::plane::{
+    trace_boundaries, Atlas, AtlasSettings, Plane, SeedLine, TraceSettings, Window,
+};
 use joint_model::family::{Coordinates, JointFamily2, Parameter};
 use joint_model::{FixedPoint, NormalizedParams};
 
@@ -26,6 +29,35 @@ pub fn plane() -> JointFamily2 {
         second: Parameter::Yc,
         coordinates: Coordinates::Absolute,
     }
+}
+
+/// The curves `continuation::plane` traces through `seeds` over `window` in the
+/// (xc, yc) plane of `base` (its default trace settings at the scale `base.ro`),
+/// with their crossings of the seed lines and of `check_lines`.
+pub fn trace_map(
+    base: NormalizedParams,
+    window: Window,
+    seeds: &[SeedLine],
+    check_lines: &[f64],
+) -> Atlas {
+    let equilibria = JointFamily2 { base, ..plane() };
+    let cycles = JointFamily2 {
+        coordinates: Coordinates::Relative,
+        ..equilibria
+    };
+    let settings = AtlasSettings {
+        trace: TraceSettings {
+            scale: base.ro,
+            ..TraceSettings::default()
+        },
+        check_lines: check_lines.to_vec(),
+        ..AtlasSettings::default()
+    };
+    let plane = Plane {
+        equilibria: &equilibria,
+        cycles: &cycles,
+    };
+    trace_boundaries(plane, window, seeds, &settings)
 }
 
 pub fn ro() -> f64 {

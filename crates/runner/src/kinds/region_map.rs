@@ -74,6 +74,7 @@ impl Study for RegionMap {
                 "zero_hopf",
                 "amplitude",
                 "cusp",
+                "angle",
                 "tangent_x",
                 "tangent_y",
                 "harmonics",

@@ -32,11 +32,14 @@ pub fn curves(t: &Task, m: &RegionMapStudy) -> Vec<Vec<Cell>> {
                 let mut row = key(t);
                 row.extend([int(c.id), text(c.kind.name()), int(i)]);
                 row.extend(place(p));
-                let (l1, zero_hopf, amplitude, cusp) = match p.measure {
-                    Measure::Hopf { l1, zero_hopf } => (l1, zero_hopf, None, None),
-                    Measure::CycleFold { amplitude, cusp } => (None, None, Some(amplitude), cusp),
+                let values = match p.measure {
+                    Measure::Hopf { l1, zero_hopf } => [l1, zero_hopf, None, None, None],
+                    Measure::CycleFold { amplitude, cusp } => {
+                        [None, None, Some(amplitude), cusp, None]
+                    }
+                    Measure::Torus { angle } => [None, None, None, None, Some(angle)],
                 };
-                row.extend([l1, zero_hopf, amplitude, cusp].map(optional));
+                row.extend(values.map(optional));
                 row.extend([Cell::Float(p.turning[0]), Cell::Float(p.turning[1])]);
                 row.push(c.harmonics.map_or(Cell::Empty, int));
                 row
