@@ -11,6 +11,7 @@ use serde::{Deserialize, Serialize};
 
 use super::branch_data::TaskBranches;
 use super::forced::ForcedResponse;
+use super::region_map::RegionMapFigure;
 use super::stability_map::StabilityMap;
 use crate::job::resolved::TableName;
 use crate::job::Job;
@@ -18,6 +19,7 @@ use crate::regions::Region;
 use crate::study::branches::BranchStudy;
 use crate::study::forced::ForcedStudy;
 use crate::study::map::MapStudy;
+use crate::study::region_map::RegionMapStudy;
 use crate::tasks::Task;
 
 /// The file of a part that holds its task's [`TaskFigures`].
@@ -43,6 +45,8 @@ pub enum TaskFigures {
     Map(StabilityMap),
     /// Figures 8-11: a forced task's runs that finished.
     Forced(Vec<ForcedResponse>),
+    /// A region-map task's regions, curves and codimension-two points.
+    RegionMap(RegionMapFigure),
     /// A task that draws nothing (failed, or of a kind without figures).
     Nothing,
 }
@@ -102,6 +106,13 @@ impl TaskFigures {
         }
         let key = TaskKey::of(task);
         Self::Forced(ForcedResponse::of(job, &key, task, study, writes(job)))
+    }
+
+    /// What the figures draw of a region-map task (nothing when the job
+    /// writes none of `plane_regions`, `curves`, `codim2_points`).
+    pub fn region_map(job: &Job, task: &Task, study: &RegionMapStudy) -> Self {
+        RegionMapFigure::of(job, TaskKey::of(task), task, study, writes(job))
+            .map_or(Self::Nothing, Self::RegionMap)
     }
 
     /// The CBOR bytes of `figures.cbor`.

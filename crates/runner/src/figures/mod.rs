@@ -14,10 +14,11 @@
 //! | `fig7_multipliers` | `cycles`, `regions` | Figure 7 |
 //! | `fig7_accuracy` | `cycles` (monodromy multipliers only) | Figure 7's accuracy norm |
 //! | `forced_response` | `timeseries`, `poincare`, `spectrum`, `peaks`, `classification` | Figures 8-11 |
+//! | `region_map_<x>_<y>` | `plane_regions`, `curves`, `codim2_points` | none (Figure 3a's lines (46), (49) drawn over it) |
 //!
-//! With several tasks the branch figures overlay them with a legend, and the maps,
-//! multiplier and forced figures get one file per task (`_task<N>`), the forced
-//! ones also per start (`_start<N>`).
+//! With several tasks the branch figures overlay them with a legend, and the
+//! stability and region maps, multiplier and forced figures get one file per
+//! task (`_task<N>`), the forced ones also per start (`_start<N>`).
 
 mod accuracy;
 mod amplitudes;
@@ -32,6 +33,8 @@ mod glyphs;
 mod layout;
 mod legend;
 mod multipliers;
+mod region_map;
+mod region_map_style;
 mod render;
 mod stability_map;
 mod style;
@@ -96,6 +99,7 @@ pub fn draw(job: &Job, tasks: &[TaskFigures], out: &Path) -> Result<Vec<String>,
                 branches.push(b.clone());
             }
             TaskFigures::Map(m) => others.push(pending(m)),
+            TaskFigures::RegionMap(m) => others.push(pending(m)),
             TaskFigures::Forced(runs) => others.extend(runs.iter().map(pending)),
             _ => {}
         }

@@ -198,7 +198,8 @@ impl StabilityMap {
     }
 }
 
-fn boundary_label(equation: u32) -> String {
+/// The legend label of analytic boundary `equation` (also on the region map).
+pub(super) fn boundary_label(equation: u32) -> String {
     match equation {
         46 => "(46) k\u{2082}\u{2081} = 0: fy xc + fx yc = 0".into(),
         49 => "(49) k\u{2081}\u{2082} = 0".into(),

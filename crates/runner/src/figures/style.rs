@@ -115,14 +115,16 @@ pub fn viridis(t: f64) -> RGBColor {
     RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
 }
 
+/// Rec. 601 luma of a colour: its lightness in greyscale (the tests' check
+/// that an order of colours survives greyscale printing).
+#[cfg(test)]
+pub fn luma(c: RGBColor) -> f64 {
+    0.299 * f64::from(c.0) + 0.587 * f64::from(c.1) + 0.114 * f64::from(c.2)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// Rec. 601 luma of a colour.
-    fn luma(c: RGBColor) -> f64 {
-        0.299 * f64::from(c.0) + 0.587 * f64::from(c.1) + 0.114 * f64::from(c.2)
-    }
 
     #[test]
     fn task_colours_grow_lighter_so_greyscale_keeps_their_order() {

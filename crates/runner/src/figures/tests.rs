@@ -283,3 +283,147 @@ fn plots_can_be_switched_off_in_the_job_and_on_the_command_line() {
         std::fs::remove_dir_all(dir).unwrap();
     }
 }
+
+/// The rows of `dir/table.csv` as maps from column name to cell.
+fn csv_rows(dir: &Path, table: &str) -> Vec<std::collections::HashMap<String, String>> {
+    let text = std::fs::read_to_string(dir.join(format!("{table}.csv"))).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<String> = lines.next().unwrap().split(',').map(String::from).collect();
+    lines
+        .map(|l| {
+            header
+                .iter()
+                .cloned()
+                .zip(l.split(',').map(String::from))
+                .collect()
+        })
+        .collect()
+}
+
+/// A small region map (one seed line through the paper's line yc = 2, the
+/// window around its Hopf points), drawn from its part's figure data and read
+/// back as a viewer sees it: every named region of `plane_regions.csv` is
+/// shaded, around its label point, with the shade its structure in that table
+/// calls for; the Hopf curve is drawn, in its own colour, where `curves.csv`
+/// has it; the names, points and Figure 3a's lines are written.
+#[test]
+fn a_region_map_shades_its_regions_and_draws_its_curves_where_the_tables_have_them() {
+    use super::region_map_style::{self as looks, Shade};
+    use crate::regions::Structure;
+    use plotters::prelude::{BitMapBackend, IntoDrawingArea};
+
+    let text = "name = \"r\"\nkind = \"region_map\"\n[region_map]\nplane = [\"xc\", \"yc\"]\n\
+                x_range = [-1.6, -1.0]\ny_range = [1.9, 2.2]\nseed_lines = 1\nraster = [120, 60]\n\
+                [continuation]\nharmonics = 5\n";
+    let out = run_job("region_map", text, true);
+    let stem = "region_map_xc_yc";
+    assert_eq!(
+        figures(&out),
+        [format!("{stem}.png"), format!("{stem}.svg")]
+    );
+    check(&out, stem);
+    // The figure data of the same task computed here (the run's parts are gone
+    // once it finished), through its CBOR as a part keeps it.
+    let job = resolve(Path::new("t.toml"), text).unwrap();
+    let task = &preflight(&job).unwrap()[0];
+    let data = job.kind.study().run(&job, task, &()).figures(&job, task);
+    let data = super::TaskFigures::from_bytes(&data.to_bytes().unwrap()).unwrap();
+    let super::TaskFigures::RegionMap(figure) = data else {
+        panic!("no region map in the task's figure data");
+    };
+    // The PNG's pixels, and where the figure's chart puts a point of the plane.
+    let png = std::fs::read(out.join(format!("{stem}.png"))).unwrap();
+    let mut reader = png::Decoder::new(Cursor::new(png)).read_info().unwrap();
+    let mut rgb = vec![0; reader.output_buffer_size().unwrap()];
+    let info = reader.next_frame(&mut rgb).unwrap();
+    let (w, h) = (info.width as i32, info.height as i32);
+    assert_eq!(
+        (info.width, info.height),
+        super::render::Figure::size(&figure)
+    );
+    let mut scratch = vec![255; rgb.len()];
+    let root = BitMapBackend::with_buffer(&mut scratch, (w as u32, h as u32)).into_drawing_area();
+    let chart = figure.frame(&root).unwrap();
+    let pixel = |at: (f64, f64)| chart.backend_coord(&figure.scaled(at));
+    let colour = |(x, y): (i32, i32)| {
+        let k = 3 * (y.clamp(0, h - 1) * w + x.clamp(0, w - 1)) as usize;
+        plotters::style::RGBColor(rgb[k], rgb[k + 1], rgb[k + 2])
+    };
+    let float =
+        |r: &std::collections::HashMap<String, String>, c: &str| -> f64 { r[c].parse().unwrap() };
+
+    let regions = csv_rows(&out, "plane_regions");
+    let svg = std::fs::read_to_string(out.join(format!("{stem}.svg"))).unwrap();
+    let mut named = 0;
+    for r in &regions {
+        let cells: usize = r["cells"].parse().unwrap();
+        if cells < 30 {
+            continue;
+        }
+        named += 1;
+        let structure = Structure {
+            fixed_point_stable: match r["fixed_point"].as_str() {
+                "stable" => Some(true),
+                "unstable" => Some(false),
+                _ => None,
+            },
+            stable_cycles: r["stable_cycles"].parse().unwrap_or(0),
+            unstable_cycles: r["unstable_cycles"].parse().unwrap_or(0),
+        };
+        // An empty count: no seed line crossed the region, no structure.
+        let present = !r["stable_cycles"].is_empty();
+        let expected = Shade::of(present.then_some(structure)).color();
+        // The commonest colour around the label point (the name's glyphs on it).
+        let (px, py) = pixel((float(r, "xc"), float(r, "yc")));
+        let mut counts: Vec<(plotters::style::RGBColor, usize)> = Vec::new();
+        for dy in -10..=10 {
+            for dx in -10..=10 {
+                let c = colour((px + dx, py + dy));
+                match counts.iter_mut().find(|e| e.0 == c) {
+                    Some(e) => e.1 += 1,
+                    None => counts.push((c, 1)),
+                }
+            }
+        }
+        let commonest = counts.iter().max_by_key(|e| e.1).unwrap().0;
+        assert_eq!(
+            commonest,
+            expected,
+            "region {} at {:?}",
+            r["name"],
+            (px, py)
+        );
+        assert!(has_text(&svg, &r["name"]), "region {} not named", r["name"]);
+    }
+    assert!(named >= 3, "{named} regions named: {regions:?}");
+
+    // The Hopf curve, solid, in its colour within a pixel of each of its points
+    // inside the window (those of curves.csv, not of the figure data).
+    let hopf = looks::curve("hopf").1.color;
+    let inside: Vec<(f64, f64)> = csv_rows(&out, "curves")
+        .iter()
+        .filter(|r| r["kind"] == "hopf")
+        .map(|r| (float(r, "xc"), float(r, "yc")))
+        .filter(|&(x, y)| (-1.59..-1.01).contains(&x) && (1.91..2.19).contains(&y))
+        .collect();
+    assert!(inside.len() > 10, "{} Hopf curve points", inside.len());
+    let drawn = inside
+        .iter()
+        .filter(|&&at| {
+            let (px, py) = pixel(at);
+            (-1..=1).any(|dy| (-1..=1).any(|dx| colour((px + dx, py + dy)) == hopf))
+        })
+        .count();
+    assert!(
+        drawn as f64 >= 0.95 * inside.len() as f64,
+        "the Hopf curve is drawn at {drawn} of its {} points",
+        inside.len()
+    );
+    for label in ["(46) ", "(49) ", "Hopf curve of the fixed point"] {
+        assert!(
+            svg.contains(&format!("\n{label}")),
+            "no {label} in the legend"
+        );
+    }
+    std::fs::remove_dir_all(out).unwrap();
+}

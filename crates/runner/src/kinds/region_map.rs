@@ -5,6 +5,7 @@
 //! `plane_regions`, their columns named after the plane's two parameters.
 
 use super::{Outcome, Settings, Study};
+use crate::figures::TaskFigures;
 use crate::job::resolve::Checker;
 use crate::job::resolved::{Job, JobKind, Model, TableName};
 use crate::job::schema::JobFile;
@@ -131,6 +132,10 @@ impl Outcome for RegionMapStudy {
             PLANE_REGIONS => rows::plane_regions(task, self),
             _ => Vec::new(),
         }
+    }
+
+    fn figures(&self, job: &Job, task: &Task) -> TaskFigures {
+        TaskFigures::region_map(job, task, self)
     }
 }
 
