@@ -1,5 +1,5 @@
 //! What the forced kinds share in a run's output: the verdicts of forced runs,
-//! their one-line summaries and their records in `manifest.json`.
+//! their counts, and their records in `manifest.json`.
 
 use std::collections::BTreeMap;
 
@@ -10,7 +10,7 @@ use crate::study::forced_start::InitialState;
 use crate::study::{forced, forced_branch, forced_map};
 
 /// The name of a kind of motion, with its period or number of curves.
-fn kind_label(kind: MotionKind) -> String {
+pub(crate) fn kind_label(kind: MotionKind) -> String {
     match kind {
         MotionKind::Quasiperiodic {
             curves,
@@ -47,7 +47,9 @@ pub fn verdict_set(reading: &forced_map::Reading) -> Vec<String> {
 }
 
 /// How many grid points of each kind, `period` kinds counted by their period.
-fn census<'a>(kinds: impl Iterator<Item = Option<MotionKind>> + 'a) -> BTreeMap<String, usize> {
+pub(crate) fn census<'a>(
+    kinds: impl Iterator<Item = Option<MotionKind>> + 'a,
+) -> BTreeMap<String, usize> {
     let mut counts = BTreeMap::new();
     for kind in kinds {
         *counts.entry(verdict(kind)).or_insert(0) += 1;
@@ -55,50 +57,9 @@ fn census<'a>(kinds: impl Iterator<Item = Option<MotionKind>> + 'a) -> BTreeMap<
     counts
 }
 
-/// One line about a finished task of forced runs.
-pub fn run_summary(study: &forced::ForcedStudy) -> String {
-    study
-        .runs
-        .iter()
-        .enumerate()
-        .map(|(i, r)| match r {
-            Ok(run) => format!(
-                "start {i}: {}, lambda1 = {:.4} +- {:.1e}",
-                kind_label(run.analysis.classification.kind),
-                run.analysis.lyapunov.largest(),
-                run.analysis.lyapunov.largest_error()
-            ),
-            Err(_) => format!("start {i}: failed"),
-        })
-        .collect::<Vec<_>>()
-        .join("; ")
-}
-
-/// One line about a finished forced-map task.
-pub fn map_summary(map: &forced_map::ForcedMapStudy) -> String {
-    let counts = census(map_kinds(map));
-    let parts: Vec<String> = counts.iter().map(|(k, n)| format!("{n} {k}")).collect();
-    let t = transients(map);
-    format!(
-        "{} grid runs: {} ({} capped, {} start-dependent)",
-        map.points.len(),
-        parts.join(", "),
-        t.capped.len(),
-        t.start_dependent.len()
-    )
-}
-
-/// One line about a finished forced-branch task.
-pub fn branch_summary(study: &forced_branch::ForcedBranchStudy) -> String {
-    let special: usize = study.branches.iter().map(|b| b.branch.special.len()).sum();
-    let points: usize = study.branches.iter().map(|b| b.branch.points.len()).sum();
-    format!(
-        "{} response branch(es), {points} points, {special} special point(s)",
-        study.branches.len()
-    )
-}
-
-fn map_kinds(map: &forced_map::ForcedMapStudy) -> impl Iterator<Item = Option<MotionKind>> + '_ {
+pub(crate) fn map_kinds(
+    map: &forced_map::ForcedMapStudy,
+) -> impl Iterator<Item = Option<MotionKind>> + '_ {
     map.points
         .iter()
         .map(|p| p.reading.as_ref().ok().map(|r| r.classification.kind))
@@ -169,7 +130,7 @@ pub struct Transients {
     pub start_dependent: Vec<usize>,
 }
 
-fn transients(map: &forced_map::ForcedMapStudy) -> Transients {
+pub(crate) fn transients(map: &forced_map::ForcedMapStudy) -> Transients {
     let readings: Vec<_> = map.points.iter().map(|p| p.reading.as_ref().ok()).collect();
     let indices = |keep: &dyn Fn(&forced_map::Reading) -> bool| {
         (0..readings.len())

@@ -164,6 +164,52 @@ fn malformed_forced_jobs_are_rejected() {
     );
 }
 
+/// A table of another kind is refused at its place, for every kind that has
+/// tables of its own, naming the kinds it belongs to.
+#[test]
+fn a_table_of_another_kind_is_refused_at_its_place() {
+    for (name, text, line, key, owners) in [
+        (
+            "continuation-in-stability-map",
+            "name = \"t\"\nkind = \"stability_map\"\n[continuation]\nstart = -1.0\n",
+            3,
+            "continuation",
+            "kind = \"branches\" and \"region_map\"",
+        ),
+        (
+            "map-in-forced-map",
+            "name = \"t\"\nkind = \"forced_map\"\n[model]\nomega = 2.0\n[map]\nx_count = 3\n",
+            5,
+            "map",
+            "kind = \"stability_map\"",
+        ),
+        (
+            "continuation-in-forced-branch",
+            "name = \"t\"\nkind = \"forced_branch\"\n[model]\nomega = 2.0\n[continuation]\n",
+            5,
+            "continuation",
+            "kind = \"branches\" and \"region_map\"",
+        ),
+        (
+            "forced-in-region-map",
+            "name = \"t\"\nkind = \"region_map\"\n[forced]\nperiods = 10\n",
+            3,
+            "forced",
+            "kind = \"forced\", \"forced_map\" and \"forced_branch\"",
+        ),
+        (
+            "region-map-in-branches",
+            "name = \"t\"\n[region_map]\nseed_lines = 3\n",
+            2,
+            "region_map",
+            "kind = \"region_map\"",
+        ),
+    ] {
+        let e = rejected(name, text, line, key);
+        assert!(e.contains(&format!("belongs to {owners}")), "{name}: {e}");
+    }
+}
+
 #[test]
 fn arrays_of_the_wrong_length_are_rejected() {
     let e = rejected(

@@ -12,6 +12,7 @@ use toml::Spanned;
 mod forcing;
 mod region_map;
 mod search;
+mod sections;
 
 use super::error::JobError;
 use super::forced::Forced;
@@ -246,19 +247,14 @@ impl Checker<'_> {
             .as_ref()
             .map_or(JobKind::default(), |k| *k.get_ref());
         let model = self.model(&file.model, kind)?;
+        let study = kind.study();
+        self.foreign_sections(file, kind, study)?;
         let Settings {
             continuation,
             map,
             forced,
             region_map,
-        } = kind.study().settings(self, file, &model)?;
-        if let (None, Some(r)) = (&region_map, &file.region_map) {
-            return Err(self.error(
-                r.span(),
-                "region_map",
-                "[region_map] belongs to kind = \"region_map\" jobs",
-            ));
-        }
+        } = study.settings(self, file, &model)?;
         let sweep = self.sweep(
             &file.sweep,
             continuation.as_ref(),

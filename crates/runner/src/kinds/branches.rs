@@ -4,10 +4,10 @@
 
 use joint_model::family::Parameter;
 
-use super::{Outcome, Record, Settings, Study};
+use super::{Outcome, Record, Section, Settings, Study};
 use crate::figures::TaskFigures;
 use crate::job::resolve::Checker;
-use crate::job::resolved::{Job, JobKind, Model, TableName};
+use crate::job::resolved::{Job, Model, TableName};
 use crate::job::schema::JobFile;
 use crate::job::JobError;
 use crate::manifest::{end, BranchRecord};
@@ -36,25 +36,15 @@ const TABLES: [TableName; 4] = [
 ];
 
 impl Study for Branches {
-    fn settings(
-        &self,
-        checker: &Checker,
-        file: &JobFile,
-        model: &Model,
-    ) -> Result<Settings, JobError> {
-        if let Some(m) = &file.map {
-            return Err(checker.error(
-                m.span(),
-                "map",
-                "[map] belongs to kind = \"stability_map\" jobs",
-            ));
-        }
+    fn sections(&self) -> &'static [Section] {
+        &[Section::Continuation]
+    }
+
+    fn settings(&self, checker: &Checker, file: &JobFile, _: &Model) -> Result<Settings, JobError> {
         let c = file.continuation.as_ref().map(|c| c.get_ref());
         Ok(Settings {
             continuation: Some(checker.continuation(&c.cloned().unwrap_or_default())?),
-            map: None,
-            forced: checker.forced(file, JobKind::Branches, model)?,
-            region_map: None,
+            ..Settings::default()
         })
     }
 

@@ -1,80 +1,66 @@
 //! `kind = "forced"`: forced time-domain runs from each start, their sections,
 //! spectra, Lyapunov exponents and kind of motion ([`crate::study::forced`]).
 
-use super::{Outcome, Record, Settings, Study};
+use joint_model::NormalizedParams;
+
+use super::forced_kinds::Forcing;
+use super::{Outcome, Record};
 use crate::figures::TaskFigures;
-use crate::job::resolve::Checker;
-use crate::job::resolved::{Job, JobKind, Model, TableName};
-use crate::job::schema::JobFile;
-use crate::job::JobError;
-use crate::study::forced::{self, ForcedStudy};
+use crate::forced::{kind_label, run_record};
+use crate::job::forced;
+use crate::job::resolved::{Job, JobKind, TableName};
+use crate::study::forced::{run, ForcedStudy};
 use crate::study::listener::Listener;
 use crate::study::Failure;
 use crate::tables::{self, Cell};
 use crate::tasks::Task;
 
-/// The study of a forced-run job.
+/// What is the forced-run kind's own.
 pub struct Forced;
 
-const TABLES: [TableName; 6] = [
-    TableName::TIMESERIES,
-    TableName::POINCARE,
-    TableName::SPECTRUM,
-    TableName::PEAKS,
-    TableName::CLASSIFICATION,
-    TableName::LYAPUNOV,
-];
+impl Forcing for Forced {
+    const KIND: JobKind = JobKind::Forced;
+    const TABLES: &'static [TableName] = &[
+        TableName::TIMESERIES,
+        TableName::POINCARE,
+        TableName::SPECTRUM,
+        TableName::PEAKS,
+        TableName::CLASSIFICATION,
+        TableName::LYAPUNOV,
+    ];
+    type Outcome = ForcedStudy;
 
-/// The settings of a forced kind: `[forced]`, and neither `[continuation]` nor
-/// `[map]`.
-pub(super) fn forced_settings(
-    checker: &Checker,
-    file: &JobFile,
-    kind: JobKind,
-    model: &Model,
-) -> Result<Settings, JobError> {
-    checker.no_autonomous_tables(file, "the forced kinds (see [forced])")?;
-    Ok(Settings {
-        continuation: None,
-        map: None,
-        forced: checker.forced(file, kind, model)?,
-        region_map: None,
-    })
-}
-
-impl Study for Forced {
-    fn settings(
-        &self,
-        checker: &Checker,
-        file: &JobFile,
-        model: &Model,
-    ) -> Result<Settings, JobError> {
-        forced_settings(checker, file, JobKind::Forced, model)
-    }
-
-    fn tables(&self) -> &'static [TableName] {
-        &TABLES
-    }
-
-    fn is_forced(&self) -> bool {
-        true
-    }
-
-    fn run(&self, job: &Job, task: &Task, observer: &dyn Listener) -> Box<dyn Outcome> {
-        match &job.forced {
-            Some(f) => Box::new(forced::run(task.params, f, observer)),
-            None => super::no_settings(),
-        }
+    fn run(
+        forced: &forced::Forced,
+        params: NormalizedParams,
+        observer: &dyn Listener,
+    ) -> Option<ForcedStudy> {
+        Some(run(params, forced, observer))
     }
 }
 
 impl Outcome for ForcedStudy {
+    /// The runs that did not complete.
     fn failures(&self) -> Vec<&Failure> {
-        ForcedStudy::failures(self)
+        self.runs.iter().filter_map(|r| r.as_ref().err()).collect()
     }
 
+    /// Each start's kind of motion and largest exponent.
     fn summary(&self) -> String {
-        crate::forced::run_summary(self)
+        self.runs
+            .iter()
+            .enumerate()
+            .map(|(i, r)| match r {
+                Ok(run) => format!(
+                    "start {i}: {}, lambda1 = {:.4} +- {:.1e}",
+                    kind_label(run.analysis.classification.kind),
+                    run.analysis.lyapunov.largest(),
+                    run.analysis.lyapunov.largest_error()
+                ),
+                Err(_) => format!("start {i}: failed"),
+            })
+            .collect::<Vec<_>>()
+            .join("; ")
     }
 
     fn rows(&self, job: &Job, task: &Task, table: TableName) -> Vec<Vec<Cell>> {
@@ -82,10 +68,7 @@ impl Outcome for ForcedStudy {
     }
 
     fn record(&self) -> Record<'_> {
-        Record {
-            forced: Some(crate::forced::run_record(self)),
-            ..Record::default()
-        }
+        Record::forced(run_record(self))
     }
 
     fn figures(&self, job: &Job, task: &Task) -> TaskFigures {

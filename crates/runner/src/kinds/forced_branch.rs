@@ -1,46 +1,34 @@
 //! `kind = "forced_branch"`: forced response curves by harmonic-balance
 //! continuation in eps or omega ([`crate::study::forced_branch`]).
 
-use super::{Outcome, Record, Settings, Study};
-use crate::job::resolve::Checker;
-use crate::job::resolved::{Job, JobKind, Model, TableName};
-use crate::job::schema::JobFile;
-use crate::job::JobError;
+use joint_model::NormalizedParams;
+
+use super::forced_kinds::Forcing;
+use super::{Outcome, Record};
+use crate::job::forced::Forced;
+use crate::job::resolved::{Job, JobKind, TableName};
 use crate::manifest::{end, BranchRecord};
-use crate::study::forced_branch::{self, ForcedBranchStudy};
+use crate::study::forced_branch::{run, ForcedBranchStudy};
 use crate::study::listener::Listener;
 use crate::study::Failure;
 use crate::tables::{self, Cell};
 use crate::tasks::Task;
 
-/// The study of a forced-branch job.
+/// What is the forced-branch kind's own: `[forced.branch]`.
 pub struct ForcedBranch;
 
-const TABLES: [TableName; 2] = [TableName::CYCLES, TableName::SPECIAL_POINTS];
+impl Forcing for ForcedBranch {
+    const KIND: JobKind = JobKind::ForcedBranch;
+    const TABLES: &'static [TableName] = &[TableName::CYCLES, TableName::SPECIAL_POINTS];
+    type Outcome = ForcedBranchStudy;
 
-impl Study for ForcedBranch {
-    fn settings(
-        &self,
-        checker: &Checker,
-        file: &JobFile,
-        model: &Model,
-    ) -> Result<Settings, JobError> {
-        super::forced::forced_settings(checker, file, JobKind::ForcedBranch, model)
-    }
-
-    fn tables(&self) -> &'static [TableName] {
-        &TABLES
-    }
-
-    fn is_forced(&self) -> bool {
-        true
-    }
-
-    fn run(&self, job: &Job, task: &Task, observer: &dyn Listener) -> Box<dyn Outcome> {
-        match job.forced.as_ref().and_then(|f| f.branch.map(|b| (f, b))) {
-            Some((f, branch)) => Box::new(forced_branch::run(task.params, f, &branch, observer)),
-            None => super::no_settings(),
-        }
+    fn run(
+        forced: &Forced,
+        params: NormalizedParams,
+        observer: &dyn Listener,
+    ) -> Option<ForcedBranchStudy> {
+        let branch = forced.branch?;
+        Some(run(params, forced, &branch, observer))
     }
 }
 
@@ -49,8 +37,14 @@ impl Outcome for ForcedBranchStudy {
         self.failures.iter().collect()
     }
 
+    /// The branches, their points and special points.
     fn summary(&self) -> String {
-        crate::forced::branch_summary(self)
+        let special: usize = self.branches.iter().map(|b| b.branch.special.len()).sum();
+        let points: usize = self.branches.iter().map(|b| b.branch.points.len()).sum();
+        format!(
+            "{} response branch(es), {points} points, {special} special point(s)",
+            self.branches.len()
+        )
     }
 
     fn rows(&self, _: &Job, task: &Task, table: TableName) -> Vec<Vec<Cell>> {

@@ -27,11 +27,43 @@ use crate::tasks::Task;
 pub mod branches;
 pub mod forced;
 pub mod forced_branch;
+pub mod forced_kinds;
 pub mod forced_map;
 pub mod region_map;
 pub mod stability_map;
 #[cfg(test)]
 pub mod toy;
+
+/// A table of the job file that belongs to some kinds only; each [`Study`]
+/// declares its own ([`Study::sections`]), and the checker refuses the others at
+/// their place in the file before the kind's settings are read.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Section {
+    Continuation,
+    Map,
+    Forced,
+    RegionMap,
+}
+
+impl Section {
+    /// Every section, in the order the checker looks for foreign ones.
+    pub const ALL: [Section; 4] = [
+        Section::Continuation,
+        Section::Map,
+        Section::Forced,
+        Section::RegionMap,
+    ];
+
+    /// The table's name in the job file.
+    pub fn key(self) -> &'static str {
+        match self {
+            Section::Continuation => "continuation",
+            Section::Map => "map",
+            Section::Forced => "forced",
+            Section::RegionMap => "region_map",
+        }
+    }
+}
 
 /// The settings of a job that belong to its kind, as the job holds them: the
 /// tables `[continuation]`, `[map]`, `[forced]` and `[region_map]` of the job
@@ -46,8 +78,15 @@ pub struct Settings {
 
 /// One job kind.
 pub trait Study: Sync {
-    /// Resolves the kind's tables of `file` (and refuses the other kinds'), with
-    /// `model` resolved already; errors name the key and its place in the file.
+    /// The tables of the job file that are the kind's own: the checker refuses
+    /// any other [`Section`] before [`Study::settings`] is called. A kind that
+    /// takes [`Section::Forced`] is forced (its jobs set and sweep eps and
+    /// Omega, docs/model.md section 6).
+    fn sections(&self) -> &'static [Section];
+
+    /// Resolves the kind's tables of `file` (none of the other kinds' is there),
+    /// with `model` resolved already; errors name the key and its place in the
+    /// file.
     fn settings(
         &self,
         checker: &Checker,
@@ -62,12 +101,6 @@ pub trait Study: Sync {
     /// [`crate::tables::columns`] unless the kind writes a table of its own.
     fn columns(&self, job: &Job, table: TableName) -> Vec<String> {
         crate::tables::columns(job, table)
-    }
-
-    /// Whether the kind's jobs are forced (eps cos(Omega t), docs/model.md
-    /// section 6): the forcing parameters are theirs to set and sweep.
-    fn is_forced(&self) -> bool {
-        false
     }
 
     /// The continuation parameter and its value where a task starts, when the
@@ -165,6 +198,9 @@ macro_rules! kinds {
         }
 
         impl JobKind {
+            /// Every kind, in the order of the list.
+            pub const ALL: &'static [JobKind] = &[$($(#[cfg($cfg)])? JobKind::$variant,)+];
+
             /// The study of this kind.
             pub fn study(self) -> &'static dyn Study {
                 match self {
@@ -181,11 +217,11 @@ kinds! {
     /// Fixed-point stability on a grid (the paper's Figure 3).
     StabilityMap => stability_map::StabilityMap,
     /// Forced time-domain runs, their sections, spectra and kind of motion.
-    Forced => forced::Forced,
+    Forced => forced_kinds::ForcedKind::<forced::Forced>::STUDY,
     /// The kind of forced motion on a grid of eps and/or omega.
-    ForcedMap => forced_map::ForcedMap,
+    ForcedMap => forced_kinds::ForcedKind::<forced_map::ForcedMap>::STUDY,
     /// Forced harmonic-balance continuation in eps or omega.
-    ForcedBranch => forced_branch::ForcedBranch,
+    ForcedBranch => forced_kinds::ForcedKind::<forced_branch::ForcedBranch>::STUDY,
     /// The boundaries and named regions of a plane of two parameters.
     RegionMap => region_map::RegionMap,
     /// The example kind of docs/extending.md: the fixed point of every task.
@@ -201,9 +237,17 @@ impl Default for JobKind {
 }
 
 impl JobKind {
-    /// Whether the job is forced ([`Study::is_forced`]).
+    /// Whether the job is forced: its kind takes `[forced]` ([`Study::sections`]).
     pub fn is_forced(self) -> bool {
-        self.study().is_forced()
+        self.study().sections().contains(&Section::Forced)
+    }
+
+    /// The name of the kind in job files (`kind = "..."`).
+    pub fn name(self) -> String {
+        match serde_json::to_value(self) {
+            Ok(serde_json::Value::String(name)) => name,
+            _ => format!("{self:?}"),
+        }
     }
 }
 

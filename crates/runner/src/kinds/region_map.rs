@@ -4,9 +4,9 @@
 //! are its own: `curves`, `codim2_points`, `crossings`, `region_lines`,
 //! `plane_regions`, their columns named after the plane's two parameters.
 
-use super::{Outcome, Settings, Study};
+use super::{Outcome, Section, Settings, Study};
 use crate::job::resolve::Checker;
-use crate::job::resolved::{Job, JobKind, Model, TableName};
+use crate::job::resolved::{Job, Model, TableName};
 use crate::job::schema::JobFile;
 use crate::job::JobError;
 use crate::study::listener::Listener;
@@ -38,18 +38,16 @@ const TABLES: [TableName; 5] = [
 ];
 
 impl Study for RegionMap {
-    fn settings(
-        &self,
-        checker: &Checker,
-        file: &JobFile,
-        model: &Model,
-    ) -> Result<Settings, JobError> {
+    fn sections(&self) -> &'static [Section] {
+        &[Section::Continuation, Section::RegionMap]
+    }
+
+    fn settings(&self, checker: &Checker, file: &JobFile, _: &Model) -> Result<Settings, JobError> {
         let (region_map, continuation) = checker.region_map(file)?;
         Ok(Settings {
             continuation: Some(continuation),
-            map: None,
-            forced: checker.forced(file, JobKind::RegionMap, model)?,
             region_map: Some(region_map),
+            ..Settings::default()
         })
     }
 
@@ -140,6 +138,7 @@ mod tests {
 
     use super::*;
     use crate::job::resolve::resolve;
+    use crate::job::resolved::JobKind;
 
     /// A region map's job takes `[region_map]` into its settings, writes its own
     /// five tables by default and names their columns after its plane; the seed

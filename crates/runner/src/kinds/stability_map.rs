@@ -2,10 +2,10 @@
 //! parameters with the analytic boundaries, the paper's Figure 3
 //! ([`crate::study::map`]).
 
-use super::{Outcome, Settings, Study};
+use super::{Outcome, Section, Settings, Study};
 use crate::figures::TaskFigures;
 use crate::job::resolve::Checker;
-use crate::job::resolved::{Job, JobKind, Model, TableName};
+use crate::job::resolved::{Job, Model, TableName};
 use crate::job::schema::JobFile;
 use crate::job::JobError;
 use crate::study::listener::Listener;
@@ -20,25 +20,15 @@ pub struct StabilityMap;
 const TABLES: [TableName; 2] = [TableName::STABILITY_MAP, TableName::BOUNDARIES];
 
 impl Study for StabilityMap {
-    fn settings(
-        &self,
-        checker: &Checker,
-        file: &JobFile,
-        model: &Model,
-    ) -> Result<Settings, JobError> {
-        if let Some(c) = &file.continuation {
-            return Err(checker.error(
-                c.span(),
-                "continuation",
-                "[continuation] belongs to branch jobs, not to kind = \"stability_map\"",
-            ));
-        }
+    fn sections(&self) -> &'static [Section] {
+        &[Section::Map]
+    }
+
+    fn settings(&self, checker: &Checker, file: &JobFile, _: &Model) -> Result<Settings, JobError> {
         let m = file.map.as_ref().map(|m| m.get_ref());
         Ok(Settings {
-            continuation: None,
             map: Some(checker.map(&m.cloned().unwrap_or_default())?),
-            forced: checker.forced(file, JobKind::StabilityMap, model)?,
-            region_map: None,
+            ..Settings::default()
         })
     }
 

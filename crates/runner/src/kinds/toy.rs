@@ -3,9 +3,9 @@
 //! It is built for the tests only (`kinds!` lists it under `cfg(test)`); the
 //! tests run it from a job file to the CSV like any other kind.
 
-use super::{Outcome, Settings, Study};
+use super::{Outcome, Section, Settings, Study};
 use crate::job::resolve::Checker;
-use crate::job::resolved::{Job, JobKind, Model, TableName};
+use crate::job::resolved::{Job, Model, TableName};
 use crate::job::schema::JobFile;
 use crate::job::JobError;
 use crate::study::listener::Listener;
@@ -22,17 +22,13 @@ pub const FIXED_POINT: TableName = TableName::new("fixed_point");
 const TABLES: [TableName; 1] = [FIXED_POINT];
 
 impl Study for Toy {
-    fn settings(
-        &self,
-        checker: &Checker,
-        file: &JobFile,
-        model: &Model,
-    ) -> Result<Settings, JobError> {
-        checker.no_autonomous_tables(file, "kind = \"toy\"")?;
-        Ok(Settings {
-            forced: checker.forced(file, JobKind::Toy, model)?,
-            ..Settings::default()
-        })
+    /// None of the job file's kind tables: the toy has no settings of its own.
+    fn sections(&self) -> &'static [Section] {
+        &[]
+    }
+
+    fn settings(&self, _: &Checker, _: &JobFile, _: &Model) -> Result<Settings, JobError> {
+        Ok(Settings::default())
     }
 
     fn tables(&self) -> &'static [TableName] {

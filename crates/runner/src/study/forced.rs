@@ -249,10 +249,3 @@ pub fn run(params: NormalizedParams, forced: &Forced, stage: &dyn Listener) -> F
             .collect(),
     }
 }
-
-impl ForcedStudy {
-    /// The runs that did not complete.
-    pub fn failures(&self) -> Vec<&Failure> {
-        self.runs.iter().filter_map(|r| r.as_ref().err()).collect()
-    }
-}

@@ -169,19 +169,3 @@ pub fn run(
         .collect();
     ForcedMapStudy { initial, points }
 }
-
-impl ForcedMapStudy {
-    /// The starts that could not be found, and the grid points that did not
-    /// complete from a start that was.
-    pub fn failures(&self) -> Vec<&Failure> {
-        let starts = self.initial.iter().filter_map(|s| s.as_ref().err());
-        let points =
-            self.points
-                .iter()
-                .filter_map(|p| match (&self.initial[p.start], &p.reading) {
-                    (Ok(_), Err(f)) => Some(f),
-                    _ => None,
-                });
-        starts.chain(points).collect()
-    }
-}

@@ -134,39 +134,14 @@ fn span<T>(field: &Option<Spanned<T>>) -> Option<Range<usize>> {
 }
 
 impl Checker<'_> {
-    /// `[continuation]` and `[map]` do not belong to a job of `kinds` (the
-    /// forced kinds: `the forced kinds (see [forced])`).
-    pub(crate) fn no_autonomous_tables(&self, file: &JobFile, kinds: &str) -> Result<(), JobError> {
-        let foreign = [
-            ("continuation", span(&file.continuation)),
-            ("map", span(&file.map)),
-        ];
-        match foreign.into_iter().find_map(|(k, s)| s.map(|s| (k, s))) {
-            Some((key, s)) => {
-                Err(self.error(s, key, format!("[{key}] does not belong to {kinds}")))
-            }
-            None => Ok(()),
-        }
-    }
-
-    /// `[forced]` of a forced job, resolved; `None` for the other kinds, which must
-    /// not have one.
+    /// `[forced]` of a job of the forced `kind`, resolved (its defaults when the
+    /// file has none).
     pub(crate) fn forced(
         &self,
         file: &JobFile,
         kind: JobKind,
         model: &Model,
-    ) -> Result<Option<Forced>, JobError> {
-        if !kind.is_forced() {
-            return match &file.forced {
-                Some(f) => Err(self.error(
-                    f.span(),
-                    "forced",
-                    "[forced] belongs to kind = \"forced\", \"forced_map\" and \"forced_branch\"",
-                )),
-                None => Ok(None),
-            };
-        }
+    ) -> Result<Forced, JobError> {
         let empty = Spanned::new(0..0, ForcedFile::default());
         let table = file.forced.as_ref().unwrap_or(&empty);
         let f = table.get_ref();
@@ -213,40 +188,18 @@ impl Checker<'_> {
                 ))
             }
         };
-        let grid = match (&f.grid, kind) {
-            (Some(g), JobKind::ForcedMap) => Some(self.grid(g, periods)?),
-            (None, JobKind::ForcedMap) => {
-                return Err(self.error(
-                    kind_span,
-                    "forced.grid",
-                    "kind = \"forced_map\" needs [forced.grid] with an `eps` or `omega` axis",
-                ))
-            }
-            (Some(g), _) => {
-                return Err(self.error(
-                    g.span(),
-                    "forced.grid",
-                    "[forced.grid] belongs to kind = \"forced_map\"",
-                ))
-            }
-            (None, _) => None,
-        };
-        let branch = match (&f.branch, kind) {
-            (Some(b), JobKind::ForcedBranch) => Some(self.branch(b, model, samples_per_period)?),
-            (None, JobKind::ForcedBranch) => return Err(self.error(
-                kind_span,
-                "forced.branch",
-                "kind = \"forced_branch\" needs [forced.branch] with its `parameter` and `range`",
-            )),
-            (Some(b), _) => {
-                return Err(self.error(
-                    b.span(),
-                    "forced.branch",
-                    "[forced.branch] belongs to kind = \"forced_branch\"",
-                ))
-            }
-            (None, _) => None,
-        };
+        let grid = self.own_part(
+            &f.grid,
+            (kind, JobKind::ForcedMap),
+            ("forced.grid", kind_span.clone(), "an `eps` or `omega` axis"),
+            |g| self.grid(g, periods),
+        )?;
+        let branch = self.own_part(
+            &f.branch,
+            (kind, JobKind::ForcedBranch),
+            ("forced.branch", kind_span, "its `parameter` and `range`"),
+            |b| self.branch(b, model, samples_per_period),
+        )?;
         let start = match &f.start {
             Some(list) if list.get_ref().is_empty() => {
                 return Err(self.error(list.span(), "forced.start", "needs at least one start"))
@@ -304,7 +257,7 @@ impl Checker<'_> {
                 "belongs to kind = \"forced_map\"",
             ));
         }
-        Ok(Some(Forced {
+        Ok(Forced {
             transient_periods,
             max_transient_periods,
             nearby_starts: self.value(
@@ -335,7 +288,34 @@ impl Checker<'_> {
             spectrum: self.spectrum(f)?,
             grid,
             branch,
-        }))
+        })
+    }
+
+    /// The sub-table `[key]` of `[forced]` that one forced kind, `owner`, needs
+    /// and no other takes: resolved by `resolve` in a job of that kind (refused
+    /// at `kind_span` when absent, saying it needs `what`), refused at its place
+    /// in a job of another.
+    fn own_part<F, T>(
+        &self,
+        table: &Option<Spanned<F>>,
+        (kind, owner): (JobKind, JobKind),
+        (key, kind_span, what): (&str, Range<usize>, &str),
+        resolve: impl FnOnce(&Spanned<F>) -> Result<T, JobError>,
+    ) -> Result<Option<T>, JobError> {
+        match (table, kind == owner) {
+            (Some(t), true) => resolve(t).map(Some),
+            (None, true) => Err(self.error(
+                kind_span,
+                key,
+                format!("kind = \"{}\" needs [{key}] with {what}", owner.name()),
+            )),
+            (Some(t), false) => Err(self.error(
+                t.span(),
+                key,
+                format!("[{key}] belongs to kind = \"{}\"", owner.name()),
+            )),
+            (None, false) => Ok(None),
+        }
     }
 
     fn start(&self, table: &Spanned<StartFile>) -> Result<Start, JobError> {

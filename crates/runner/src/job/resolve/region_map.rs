@@ -17,13 +17,6 @@ const SEED_LIMIT: usize = 100;
 impl Checker<'_> {
     /// `[region_map]` of a region-map job, and its seed lines' continuation.
     pub(crate) fn region_map(&self, file: &JobFile) -> Result<(RegionMap, Continuation), JobError> {
-        if let Some(m) = &file.map {
-            return Err(self.error(
-                m.span(),
-                "map",
-                "[map] belongs to kind = \"stability_map\"; a region map is set by [region_map]",
-            ));
-        }
         let default = RegionMapFile::default();
         let r = file.region_map.as_ref().map_or(&default, |r| r.get_ref());
         let plane = self.plane(r)?;
