@@ -321,7 +321,8 @@ impl Map {
 
 /// `[region_map]`, resolved: the plane `[first, second]`, its window, the
 /// number of seed lines, the check lines, the raster `[columns, rows]` of the
-/// regions and the steps of the curves.
+/// regions, whether the seed lines search for cycles no Hopf point gives birth
+/// to (the search itself is the continuation's), and the steps of the curves.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct RegionMap {
     pub plane: [Parameter; 2],
@@ -330,6 +331,7 @@ pub struct RegionMap {
     pub seed_lines: usize,
     pub check_lines: Vec<f64>,
     pub raster: [usize; 2],
+    pub search: bool,
     pub steps: Steps,
 }
 

@@ -148,7 +148,8 @@ pub struct MapFile {
 }
 
 /// `[region_map]`: the plane, its window, the seed and check lines, the raster
-/// of the regions and `[region_map.steps]` of the curves.
+/// of the regions, whether the seed lines search for cycles, and
+/// `[region_map.steps]` of the curves.
 #[derive(Debug, Clone, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RegionMapFile {
@@ -160,6 +161,7 @@ pub struct RegionMapFile {
     pub seed_lines: Field<usize>,
     pub check_lines: Field<Vec<Spanned<f64>>>,
     pub raster: Field<Vec<Spanned<usize>>>,
+    pub search: Field<bool>,
     #[serde(default)]
     pub steps: StepsFile,
 }

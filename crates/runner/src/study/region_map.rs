@@ -9,7 +9,7 @@
 use continuation::plane::{
     trace_boundaries, Atlas, AtlasSettings, Plane, Raster, SeedLine, TraceSettings, Window,
 };
-use joint_model::family::{Coordinates, JointFamily2};
+use joint_model::family::{Coordinates, JointFamily2, Parameter};
 use joint_model::{FixedPoint, NormalizedParams};
 use rayon::prelude::*;
 
@@ -53,7 +53,8 @@ pub struct PlaneRegion {
 /// Everything computed for one task of a region-map job.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RegionMapStudy {
-    /// The seed lines' studies, in increasing second parameter.
+    /// The line studies: the seed lines in increasing second parameter, then
+    /// one line through each region no seed line crossed, in region order.
     pub lines: Vec<LineStudy>,
     /// The traced curves and their codimension-two points.
     pub atlas: Atlas,
@@ -85,44 +86,26 @@ pub fn run(
         ..*c
     };
     let mut failures = Vec::new();
-    let studies: Vec<(f64, Result<BranchStudy, Failure>)> = window
+    let study_line = |value: f64| {
+        let heard = Prefixed::new(stage, format!("line {second} = {value}: "));
+        let at = second.set(params, value);
+        let start = first.set(at, m.x_range[0]);
+        let study = FixedPoint::solve(&start)
+            .map_err(|e| {
+                Failure::new(
+                    "equilibria",
+                    format!("no fixed point at {first} = {}: {e}", m.x_range[0]),
+                )
+            })
+            .and_then(|x0| branches::run(at, &x0, &line_continuation, &heard));
+        (value, study)
+    };
+    let studies: Vec<_> = window
         .seed_lines(m.seed_lines)
         .into_par_iter()
-        .map(|value| {
-            let heard = Prefixed::new(stage, format!("line {second} = {value}: "));
-            let at = second.set(params, value);
-            let start = first.set(at, m.x_range[0]);
-            let study = FixedPoint::solve(&start)
-                .map_err(|e| {
-                    Failure::new(
-                        "equilibria",
-                        format!("no fixed point at {first} = {}: {e}", m.x_range[0]),
-                    )
-                })
-                .and_then(|x0| branches::run(at, &x0, &line_continuation, &heard));
-            (value, study)
-        })
+        .map(&study_line)
         .collect();
-    let mut lines = Vec::new();
-    for (value, study) in studies {
-        match study {
-            Ok(study) => {
-                let regions = regions::regions(&study, m.x_range);
-                failures.extend(study.failures.iter().map(|f| {
-                    Failure::new(format!("line {second} = {value}: {}", f.stage), &f.message)
-                }));
-                lines.push(LineStudy {
-                    second: value,
-                    study,
-                    regions,
-                });
-            }
-            Err(f) => failures.push(Failure::new(
-                format!("line {second} = {value}: {}", f.stage),
-                f.message,
-            )),
-        }
-    }
+    let mut lines = line_studies(studies, second, m.x_range, &mut failures);
     let seeds: Vec<SeedLine> = lines
         .iter()
         .map(|l| {
@@ -165,7 +148,20 @@ pub fn run(
     }));
     stage.stage("regions");
     let raster = Raster::new(window, &atlas, m.raster[0], m.raster[1]);
-    let regions = plane_regions(&raster, &lines);
+    let mut regions = plane_regions(&raster, &lines);
+    // A line through each region no seed line crossed, at the second parameter
+    // of its cell nearest its centroid, to give it its structure.
+    let unseen: Vec<f64> = regions
+        .iter()
+        .filter(|r| r.structure.is_none())
+        .map(|r| r.at.1)
+        .collect();
+    if !unseen.is_empty() {
+        stage.stage("lines through unseen regions");
+        let studies: Vec<_> = unseen.into_par_iter().map(&study_line).collect();
+        lines.extend(line_studies(studies, second, m.x_range, &mut failures));
+        regions = plane_regions(&raster, &lines);
+    }
     RegionMapStudy {
         lines,
         atlas,
@@ -173,6 +169,34 @@ pub fn run(
         regions,
         failures,
     }
+}
+
+/// The line studies that completed, with their 1-D regions over `range`; the
+/// failures of all of them (each named by its line) go into `failures`.
+fn line_studies(
+    studies: Vec<(f64, Result<BranchStudy, Failure>)>,
+    second: Parameter,
+    range: [f64; 2],
+    failures: &mut Vec<Failure>,
+) -> Vec<LineStudy> {
+    let mut lines = Vec::new();
+    for (value, study) in studies {
+        let named = |f: &Failure| {
+            Failure::new(format!("line {second} = {value}: {}", f.stage), &f.message)
+        };
+        match study {
+            Ok(study) => {
+                failures.extend(study.failures.iter().map(named));
+                lines.push(LineStudy {
+                    second: value,
+                    regions: regions::regions(&study, range),
+                    study,
+                });
+            }
+            Err(f) => failures.push(named(&f)),
+        }
+    }
+    lines
 }
 
 /// The regions of the plane: each component of `raster` with the structures and

@@ -1,8 +1,8 @@
 //! The checks of `kind = "region_map"` (called by its study,
 //! `crate::kinds::region_map`): `[region_map]` (the plane, its window, seed and
-//! check lines, raster, curve steps), the `[continuation]` of its seed lines
-//! (whose parameter and range the plane sets), and a sweep that leaves the
-//! plane alone.
+//! check lines, raster, search, curve steps), the `[continuation]` of its seed
+//! lines (whose parameter and range the plane sets; the cycle search on by
+//! default), and a sweep that leaves the plane alone.
 
 use joint_model::family::Parameter;
 
@@ -104,7 +104,18 @@ impl Checker<'_> {
                 "a region map's seed lines run along its first parameter over x_range: [region_map] sets it",
             ));
         }
-        let resolved = self.continuation(&given_c)?;
+        let search = self.value(&r.search, "region_map.search", true, |_| Ok(()))?;
+        if let (false, Some(s)) = (search, &given_c.search) {
+            return Err(self.error(
+                s.span(),
+                "continuation.search",
+                "the seed lines search for cycles only with region_map.search = true",
+            ));
+        }
+        let mut resolved = self.continuation(&given_c)?;
+        if search {
+            resolved.search.get_or_insert_with(Default::default);
+        }
         let continuation = Continuation {
             parameter: plane[0],
             range: x_range,
@@ -119,6 +130,7 @@ impl Checker<'_> {
                 seed_lines,
                 check_lines,
                 raster,
+                search,
                 steps,
             },
             continuation,

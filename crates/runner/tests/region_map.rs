@@ -1,0 +1,164 @@
+//! A small region map (`kind = "region_map"`) run through the binary, against an
+//! independent 1-D study (a branch job, `joint_model::study::line`) at a line of
+//! yc that was not a seed: every Hopf point and cycle fold that study locates lies
+//! on a traced curve of that kind within 1e-6 in xc (crossings.csv, located on
+//! the curves by bisection), every traced crossing of the line is one the study
+//! finds, and each of the study's regions is a named region of the plane with the
+//! same structure. The tables are checked for their documented columns
+//! (results/README.md, "Region maps").
+
+mod common;
+
+use common::{run_ok, scratch, Csv};
+
+/// The window: xc in [-2, -0.4], yc in [1.8, 2.4], two seed lines (yc = 1.95
+/// and 2.25), the check line 2.1 between them; the seed lines search for
+/// cycles (the map's default).
+const MAP: &str = "name = \"small_map\"
+kind = \"region_map\"
+
+[region_map]
+x_range = [-2.0, -0.4]
+y_range = [1.8, 2.4]
+seed_lines = 2
+check_lines = [2.1]
+raster = [80, 40]
+
+[continuation]
+harmonics = 5
+floquet = \"hill\"
+";
+
+/// The independent 1-D study at the check line, with the map's continuation.
+const LINE: &str = "name = \"line\"
+
+[model]
+yc = 2.1
+
+[continuation]
+parameter = \"xc\"
+range = [-2.0, -0.4]
+harmonics = 5
+floquet = \"hill\"
+
+[continuation.search]
+";
+
+/// The check line.
+const CHECK: f64 = 2.1;
+
+/// The header of `table` is `columns`.
+fn has_columns(dir: &std::path::Path, table: &str, columns: &[&str]) -> Csv {
+    let csv = Csv::read(&dir.join(table));
+    assert_eq!(csv.header, columns, "{table}");
+    csv
+}
+
+#[test]
+fn a_small_map_agrees_with_a_one_d_study_off_its_seeds() {
+    let dir = scratch("region-map");
+    std::fs::write(dir.join("map.toml"), MAP).unwrap();
+    std::fs::write(dir.join("line.toml"), LINE).unwrap();
+    let (map, line) = (dir.join("map"), dir.join("line"));
+    run_ok(&dir.join("map.toml"), &map, "2");
+    run_ok(&dir.join("line.toml"), &line, "1");
+
+    let curves = has_columns(
+        &map,
+        "curves.csv",
+        &[
+            "task",
+            "curve",
+            "kind",
+            "point",
+            "xc",
+            "yc",
+            "frequency",
+            "l1",
+            "zero_hopf",
+            "amplitude",
+            "tangent_x",
+            "tangent_y",
+            "harmonics",
+        ],
+    );
+    has_columns(
+        &map,
+        "codim2_points.csv",
+        &["task", "kind", "xc", "yc", "frequency", "coefficient", "curves"],
+    );
+    let crossings = has_columns(&map, "crossings.csv", &["task", "curve", "kind", "yc", "xc"]);
+    let lines = Csv::read(&map.join("region_lines.csv"));
+    let one_d = Csv::read(&line.join("regions.csv"));
+    assert_eq!(lines.header[..2], ["task", "yc"]);
+    assert_eq!(lines.header[2..], one_d.header[1..], "region_lines.csv");
+    let plane = has_columns(
+        &map,
+        "plane_regions.csv",
+        &[
+            "task",
+            "region",
+            "name",
+            "fixed_point",
+            "stable_cycles",
+            "unstable_cycles",
+            "cells",
+            "xc",
+            "yc",
+            "conflicting",
+        ],
+    );
+    let special = Csv::read(&line.join("special_points.csv"));
+    std::fs::remove_dir_all(&dir).unwrap();
+
+    // A Hopf curve and fold curves were traced.
+    let kinds: Vec<&str> = curves
+        .rows
+        .iter()
+        .map(|r| r[curves.column("kind")].as_str())
+        .collect();
+    assert!(kinds.contains(&"hopf") && kinds.contains(&"cycle_fold"));
+
+    // Boundaries at the check line: the study's Hopf points and folds against
+    // the curves' crossings there, one to one within 1e-6 in xc.
+    for (point, curve) in [("hopf", "hopf"), ("fold", "cycle_fold")] {
+        let mut study: Vec<f64> = special
+            .rows_where("kind", point)
+            .iter()
+            .map(|r| special.number(r, "parameter"))
+            .collect();
+        let mut traced: Vec<f64> = crossings
+            .rows_where("kind", curve)
+            .iter()
+            .filter(|r| crossings.number(r, "yc") == CHECK)
+            .map(|r| crossings.number(r, "xc"))
+            .collect();
+        study.sort_by(f64::total_cmp);
+        study.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
+        traced.sort_by(f64::total_cmp);
+        assert!(!study.is_empty(), "no {point} at yc = {CHECK}");
+        assert_eq!(study.len(), traced.len(), "{point}: {study:?} vs {traced:?}");
+        for (a, b) in study.iter().zip(&traced) {
+            assert!((a - b).abs() < 1e-6, "{point}: {a} vs {b}");
+        }
+    }
+
+    // Regions: each of the study's regions is a region of the plane, with its
+    // name among the plane region's names and the same structure; none of the
+    // plane's regions is in conflict or unnamed.
+    let structure = |csv: &Csv, r: &[String]| {
+        ["fixed_point", "stable_cycles", "unstable_cycles"].map(|c| r[csv.column(c)].clone())
+    };
+    for r in &one_d.rows {
+        let name = &r[one_d.column("name")];
+        let found = plane.rows.iter().any(|p| {
+            p[plane.column("name")].split('/').any(|n| n == name)
+                && structure(&plane, p) == structure(&one_d, r)
+        });
+        assert!(found, "region {name} {:?} not on the map", structure(&one_d, r));
+    }
+    for p in &plane.rows {
+        assert_eq!(p[plane.column("conflicting")], "false", "{p:?}");
+        assert_ne!(p[plane.column("name")], "?", "{p:?}");
+    }
+}
