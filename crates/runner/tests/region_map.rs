@@ -4,24 +4,25 @@
 //! on a traced curve of that kind within 1e-6 in xc (crossings.csv, located on
 //! the curves by bisection), every traced crossing of the line is one the study
 //! finds, and each of the study's regions is a named region of the plane with the
-//! same structure. The tables are checked for their documented columns
-//! (results/README.md, "Region maps").
+//! same structure. The one seed line leaves a region uncrossed (IV, above it),
+//! which gets a 1-D line of its own (in region_lines.csv) and its name from it.
+//! The tables are checked for their documented columns (results/README.md,
+//! "Region maps").
 
 mod common;
 
 use common::{run_ok, scratch, Csv};
 
-/// The window: xc in [-2, -0.4], yc in [1.8, 2.4], two seed lines (yc = 1.95
-/// and 2.25), the check line 2.1 between them; the seed lines search for
-/// cycles (the map's default).
+/// The window: xc in [-2, -0.4], yc in [1.6, 2.4], one seed line (yc = 2), the
+/// check line 2.2; the lines search for cycles (the map's default).
 const MAP: &str = "name = \"small_map\"
 kind = \"region_map\"
 
 [region_map]
 x_range = [-2.0, -0.4]
-y_range = [1.8, 2.4]
-seed_lines = 2
-check_lines = [2.1]
+y_range = [1.6, 2.4]
+seed_lines = 1
+check_lines = [2.2]
 raster = [80, 40]
 
 [continuation]
@@ -33,7 +34,7 @@ floquet = \"hill\"
 const LINE: &str = "name = \"line\"
 
 [model]
-yc = 2.1
+yc = 2.2
 
 [continuation]
 parameter = \"xc\"
@@ -45,7 +46,7 @@ floquet = \"hill\"
 ";
 
 /// The check line.
-const CHECK: f64 = 2.1;
+const CHECK: f64 = 2.2;
 
 /// The header of `table` is `columns`.
 fn has_columns(dir: &std::path::Path, table: &str, columns: &[&str]) -> Csv {
@@ -156,6 +157,15 @@ fn a_small_map_agrees_with_a_one_d_study_off_its_seeds() {
                 && structure(&plane, p) == structure(&one_d, r)
         });
         assert!(found, "region {name} {:?} not on the map", structure(&one_d, r));
+    }
+    // The lines: the seed, then at least one extra line, each at the y of the
+    // region it was run for.
+    let ys: Vec<f64> = lines.rows.iter().map(|r| lines.number(r, "yc")).collect();
+    assert_eq!(ys[0], 2.0);
+    let extra: Vec<f64> = ys.iter().copied().filter(|&y| y != 2.0).collect();
+    assert!(!extra.is_empty(), "{ys:?}");
+    for y in extra {
+        assert!(plane.rows.iter().any(|p| plane.number(p, "yc") == y), "{y}");
     }
     for p in &plane.rows {
         assert_eq!(p[plane.column("conflicting")], "false", "{p:?}");
