@@ -86,9 +86,21 @@ fn a_small_map_agrees_with_a_one_d_study_off_its_seeds() {
     has_columns(
         &map,
         "codim2_points.csv",
-        &["task", "kind", "xc", "yc", "frequency", "coefficient", "curves"],
+        &[
+            "task",
+            "kind",
+            "xc",
+            "yc",
+            "frequency",
+            "coefficient",
+            "curves",
+        ],
     );
-    let crossings = has_columns(&map, "crossings.csv", &["task", "curve", "kind", "yc", "xc"]);
+    let crossings = has_columns(
+        &map,
+        "crossings.csv",
+        &["task", "curve", "kind", "yc", "xc"],
+    );
     let lines = Csv::read(&map.join("region_lines.csv"));
     let one_d = Csv::read(&line.join("regions.csv"));
     assert_eq!(lines.header[..2], ["task", "yc"]);
@@ -138,7 +150,11 @@ fn a_small_map_agrees_with_a_one_d_study_off_its_seeds() {
         study.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
         traced.sort_by(f64::total_cmp);
         assert!(!study.is_empty(), "no {point} at yc = {CHECK}");
-        assert_eq!(study.len(), traced.len(), "{point}: {study:?} vs {traced:?}");
+        assert_eq!(
+            study.len(),
+            traced.len(),
+            "{point}: {study:?} vs {traced:?}"
+        );
         for (a, b) in study.iter().zip(&traced) {
             assert!((a - b).abs() < 1e-6, "{point}: {a} vs {b}");
         }
@@ -156,7 +172,11 @@ fn a_small_map_agrees_with_a_one_d_study_off_its_seeds() {
             p[plane.column("name")].split('/').any(|n| n == name)
                 && structure(&plane, p) == structure(&one_d, r)
         });
-        assert!(found, "region {name} {:?} not on the map", structure(&one_d, r));
+        assert!(
+            found,
+            "region {name} {:?} not on the map",
+            structure(&one_d, r)
+        );
     }
     // The lines: the seed, then at least one extra line, each at the y of the
     // region it was run for.

@@ -162,6 +162,25 @@ mod tests {
         assert_eq!(study.columns(&job, REGION_LINES)[..2], ["zeta", "region"]);
     }
 
+    /// The seed lines search for cycles by default (the continuation's search
+    /// at its defaults); `search = false` turns it off, and then a
+    /// `[continuation.search]` is refused at its place.
+    #[test]
+    fn a_region_map_searches_for_cycles_unless_told_not_to() {
+        let head = "name = \"m\"\nkind = \"region_map\"\n";
+        let job = resolve(Path::new("m.toml"), head).unwrap();
+        assert_eq!(job.continuation.unwrap().search, Some(Default::default()));
+        let off = format!("{head}[region_map]\nsearch = false\n");
+        let job = resolve(Path::new("m.toml"), &off).unwrap();
+        assert_eq!(job.continuation.unwrap().search, None);
+        let both = format!("{off}[continuation.search]\ncount = 3\n");
+        let e = resolve(Path::new("m.toml"), &both).unwrap_err().to_string();
+        assert!(
+            e.contains("m.toml:5:1") && e.contains("continuation.search"),
+            "{e}"
+        );
+    }
+
     /// `[region_map]` in a job of another kind is refused at its place.
     #[test]
     fn another_kind_refuses_a_region_map_table() {

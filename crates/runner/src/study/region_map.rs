@@ -181,9 +181,8 @@ fn line_studies(
 ) -> Vec<LineStudy> {
     let mut lines = Vec::new();
     for (value, study) in studies {
-        let named = |f: &Failure| {
-            Failure::new(format!("line {second} = {value}: {}", f.stage), &f.message)
-        };
+        let named =
+            |f: &Failure| Failure::new(format!("line {second} = {value}: {}", f.stage), &f.message);
         match study {
             Ok(study) => {
                 failures.extend(study.failures.iter().map(named));
