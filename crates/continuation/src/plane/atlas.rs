@@ -10,13 +10,14 @@ use super::trace::{trace, TraceError, TraceSettings, Traced};
 use super::window::Window;
 use crate::codim2::{CycleFoldCurve, HopfCurve, TwoParameterFamily};
 
-/// The model in the plane, in the two forms the curves need.
+/// The model in the plane, in the two forms the curves need (shared by the
+/// two walks of a curve, which run side by side).
 #[derive(Clone, Copy)]
 pub struct Plane<'a> {
     /// The rest point among the unknowns (Hopf curves).
-    pub equilibria: &'a dyn TwoParameterFamily,
+    pub equilibria: &'a (dyn TwoParameterFamily + Sync),
     /// The rest point at the origin (cycles, fold-of-cycles curves).
-    pub cycles: &'a dyn TwoParameterFamily,
+    pub cycles: &'a (dyn TwoParameterFamily + Sync),
 }
 
 /// How a map's curves are found.
