@@ -10,14 +10,13 @@ use super::trace::{trace, TraceError, TraceSettings, Traced};
 use super::window::Window;
 use crate::codim2::{CycleFoldCurve, HopfCurve, TwoParameterFamily};
 
-/// The model in the plane, in the two forms the curves need (shared by the
-/// two walks of a curve, which run side by side).
+/// The model in the plane, in the two forms the curves need.
 #[derive(Clone, Copy)]
 pub struct Plane<'a> {
     /// The rest point among the unknowns (Hopf curves).
-    pub equilibria: &'a (dyn TwoParameterFamily + Sync),
+    pub equilibria: &'a dyn TwoParameterFamily,
     /// The rest point at the origin (cycles, fold-of-cycles curves).
-    pub cycles: &'a (dyn TwoParameterFamily + Sync),
+    pub cycles: &'a dyn TwoParameterFamily,
 }
 
 /// How a map's curves are found.

@@ -266,12 +266,9 @@ pub(crate) type Started<P> = Result<(P, Vec<f64>, f64), Codim2Error>;
 
 /// Traces the curve of `kind` through a seed both ways from the start that
 /// `start` makes (called once per walk), locating `events` and the crossings of
-/// `lines`. The two walks are independent and run side by side on the current
-/// rayon pool (the curves themselves are traced one after another, since a
-/// seed on a traced curve starts none); a curve that closes on its first walk
-/// keeps that walk only.
+/// `lines`; a curve that closes on its first walk is not walked back.
 pub(crate) fn trace<P: BoundaryProblem>(
-    start: impl Fn() -> Started<P> + Sync,
+    start: impl Fn() -> Started<P>,
     kind: BoundaryKind,
     harmonics: Option<usize>,
     window: Window,
@@ -279,12 +276,12 @@ pub(crate) fn trace<P: BoundaryProblem>(
     events: &[SignChange],
     settings: &TraceSettings,
 ) -> Result<Traced, TraceError> {
+    let crossings: Vec<LineCrossing> = lines.iter().map(|&l| LineCrossing(l)).collect();
+    let edge = Edge(window);
+    let mut list: Vec<&dyn Event<Walk<'_, P>>> = vec![&edge];
+    list.extend(events.iter().map(|e| e as &dyn Event<Walk<'_, P>>));
+    list.extend(crossings.iter().map(|e| e as &dyn Event<Walk<'_, P>>));
     let walk = |up: bool| -> Result<Walked, TraceError> {
-        let crossings: Vec<LineCrossing> = lines.iter().map(|&l| LineCrossing(l)).collect();
-        let edge = Edge(window);
-        let mut list: Vec<&dyn Event<Walk<'_, P>>> = vec![&edge];
-        list.extend(events.iter().map(|e| e as &dyn Event<Walk<'_, P>>));
-        list.extend(crossings.iter().map(|e| e as &dyn Event<Walk<'_, P>>));
         let (problem, x, lambda) = start()?;
         let direction = problem.start_direction(up);
         let mut branch = Walk {
@@ -321,12 +318,11 @@ pub(crate) fn trace<P: BoundaryProblem>(
             end,
         })
     };
-    let (forward, back) = rayon::join(|| walk(true), || walk(false));
-    let forward = forward?;
+    let forward = walk(true)?;
     let (backward, ends) = if forward.end == CurveEnd::Closed {
         (None, [CurveEnd::Closed, CurveEnd::Closed])
     } else {
-        let back = back?;
+        let back = walk(false)?;
         let ends = [back.end.clone(), forward.end.clone()];
         (Some(back), ends)
     };
