@@ -5,7 +5,7 @@
 use faer::c64 as Complex64;
 use faer::Mat;
 
-use super::events::{events, Cycles};
+use super::events::{drop_fold_passages, events, Cycles};
 use super::problem::{Frequency, PeriodicProblem, PhaseCondition};
 use crate::arclength::{Point, ProblemError, Settings, TrackError};
 use crate::driver::{self, BranchEnd, Limits, Observer, Start};
@@ -328,9 +328,11 @@ pub(crate) fn follow<F: SystemFamily + ?Sized>(
         &events,
         observer,
     )?;
+    let mut special = run.found;
+    drop_fold_passages(&run.points, &mut special);
     Ok(PeriodicBranch {
         points: run.points,
-        special: run.found,
+        special,
         end: run.end,
         start: origin.start,
     })

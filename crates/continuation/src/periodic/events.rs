@@ -212,6 +212,69 @@ fn record_fold<F: SystemFamily + ?Sized>(
     Ok(special(SpecialKind::Fold, point, test, step.index))
 }
 
+/// Removes the branch points that are a fold's own multiplier through +1.
+///
+/// At a fold of cycles one multiplier passes through +1 as `dlambda/ds` changes
+/// sign, and [`MultiplierCrossing::BRANCH_POINT`] leaves a passage within the
+/// fold's step to the fold. But the multipliers are those of the truncated
+/// harmonic-balance orbit (its variational equations, or its Hill matrix), so
+/// their passage lies off the HB fold by the truncation error: 1.2e-7 in the
+/// parameter on the hard-excitation job, 3e-3 for the Duffing response at one
+/// harmonic. When accepted points fall between the two, the passage shows in
+/// another step and was taken for a branch point beside the fold. So a fold
+/// whose own step shows no passage through +1 owns the nearest step on either
+/// side that does, within the stretch of the branch between its neighbouring
+/// folds; a branch point located there (the nearer in points, then in the
+/// parameter) is the fold's and is removed. A true branch point is another
+/// multiplier's passage: the fold's own step then shows the fold's, and both
+/// are kept.
+pub(crate) fn drop_fold_passages(points: &[CyclePoint], found: &mut Vec<SpecialPoint>) {
+    let above: Vec<usize> = points
+        .iter()
+        .map(|p| p.multipliers.signature().real_above_one)
+        .collect();
+    let passes = |step: usize| above.get(step) != above.get(step + 1);
+    let steps = points.len().saturating_sub(1);
+    let folds: Vec<(usize, f64)> = found
+        .iter()
+        .filter(|s| s.kind == SpecialKind::Fold)
+        .map(|s| (s.after_point, s.lambda))
+        .collect();
+    let mut owned: Vec<usize> = Vec::new();
+    for (k, &(step, lambda)) in folds.iter().enumerate() {
+        if step >= steps || passes(step) {
+            continue;
+        }
+        let low = k.checked_sub(1).map_or(0, |j| folds[j].0 + 1);
+        let high = folds.get(k + 1).map_or(steps, |f| f.0);
+        let before = (low..step).rev().find(|&s| passes(s));
+        let after = (step + 1..high).find(|&s| passes(s));
+        let nearest = [before, after]
+            .into_iter()
+            .flatten()
+            .flat_map(|s| {
+                found
+                    .iter()
+                    .enumerate()
+                    .filter(move |(_, f)| f.kind == SpecialKind::BranchPoint && f.after_point == s)
+            })
+            .filter(|(i, _)| !owned.contains(i))
+            .min_by(|(_, a), (_, b)| {
+                let d =
+                    |f: &SpecialPoint| (f.after_point.abs_diff(step), (f.lambda - lambda).abs());
+                let (da, db) = (d(a), d(b));
+                da.0.cmp(&db.0).then(da.1.total_cmp(&db.1))
+            })
+            .map(|(i, _)| i);
+        owned.extend(nearest);
+    }
+    let mut index = 0;
+    found.retain(|_| {
+        index += 1;
+        !owned.contains(&(index - 1))
+    });
+}
+
 /// A non-trivial multiplier leaving or entering the unit circle: a discrete
 /// event (the count outside, by where it crossed, changes), located on the
 /// continuous test `|rho| - 1` of the crossing multiplier.
@@ -277,5 +340,98 @@ impl<F: SystemFamily + ?Sized> Event<Cycles<'_, F>> for MultiplierCrossing {
     ) -> Result<SpecialPoint, LocateError> {
         let point = at.value()?.clone();
         Ok(special(self.kind, point, test, step.index))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use faer::c64;
+
+    use super::*;
+    use crate::floquet::Multipliers;
+
+    /// A cycle at `lambda` with `above` real multipliers outside the unit circle
+    /// at +1.5 and the others inside.
+    fn point(lambda: f64, above: usize) -> CyclePoint {
+        let values = (0..4)
+            .map(|k| c64::new(if k < above { 1.5 } else { 0.5 }, 0.0))
+            .collect();
+        CyclePoint {
+            lambda,
+            omega: 1.0,
+            coefficients: Vec::new(),
+            radii: Vec::new(),
+            biases: Vec::new(),
+            multipliers: Multipliers::forced(values),
+            stable: above == 0,
+            iterations: 1,
+            step: 0.1,
+        }
+    }
+
+    fn found(kind: SpecialKind, lambda: f64, after_point: usize) -> SpecialPoint {
+        SpecialPoint {
+            kind,
+            lambda,
+            omega: 1.0,
+            multipliers: Vec::new(),
+            after_point,
+            test: 0.0,
+            point: None,
+        }
+    }
+
+    fn kinds(found: &[SpecialPoint]) -> Vec<SpecialKind> {
+        found.iter().map(|s| s.kind).collect()
+    }
+
+    #[test]
+    fn a_passage_beside_a_fold_whose_step_shows_none_is_the_folds() {
+        // The fold turns in step 1; the multiplier leaves the circle in step 2.
+        let points: Vec<CyclePoint> = [(0.0, 0), (0.1, 0), (0.2, 0), (0.19, 1), (0.1, 1)]
+            .map(|(l, a)| point(l, a))
+            .to_vec();
+        let mut special = vec![
+            found(SpecialKind::Fold, 0.2, 1),
+            found(SpecialKind::BranchPoint, 0.2 - 1e-7, 2),
+        ];
+        drop_fold_passages(&points, &mut special);
+        assert_eq!(kinds(&special), [SpecialKind::Fold]);
+    }
+
+    #[test]
+    fn a_branch_point_beside_a_fold_that_shows_its_own_passage_is_kept() {
+        // The fold's multiplier leaves in the fold's step 1, a second in step 2.
+        let points: Vec<CyclePoint> = [(0.0, 0), (0.1, 0), (0.2, 1), (0.19, 2), (0.1, 2)]
+            .map(|(l, a)| point(l, a))
+            .to_vec();
+        let mut special = vec![
+            found(SpecialKind::Fold, 0.2, 1),
+            found(SpecialKind::BranchPoint, 0.195, 2),
+        ];
+        drop_fold_passages(&points, &mut special);
+        assert_eq!(
+            kinds(&special),
+            [SpecialKind::Fold, SpecialKind::BranchPoint]
+        );
+    }
+
+    #[test]
+    fn a_fold_owns_no_passage_past_the_next_fold() {
+        // The first fold (step 1) shows no passage; the second (step 3) shows its
+        // own, and a branch point lies past it (step 4): out of the first fold's
+        // stretch, so it is kept.
+        let points: Vec<CyclePoint> =
+            [(0.0, 0), (0.1, 0), (0.09, 0), (0.08, 0), (0.1, 1), (0.2, 2)]
+                .map(|(l, a)| point(l, a))
+                .to_vec();
+        let mut special = vec![
+            found(SpecialKind::Fold, 0.1, 1),
+            found(SpecialKind::Fold, 0.08, 3),
+            found(SpecialKind::BranchPoint, 0.15, 4),
+        ];
+        let all = kinds(&special);
+        drop_fold_passages(&points, &mut special);
+        assert_eq!(kinds(&special), all);
     }
 }

@@ -3,6 +3,7 @@
 
 mod convergence;
 mod duffing;
+mod fold_crossing;
 mod hopf;
 mod koopman_hill;
 mod level_event;
