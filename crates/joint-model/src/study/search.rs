@@ -17,15 +17,10 @@ use continuation::periodic::{
 };
 use serde::Serialize;
 
+use super::cycles_at::{cycles_at, same_orbit};
 use super::line::CycleBranch;
 use super::listener::{self, Listener};
 use super::Failure;
-
-/// A found cycle lies on a computed branch when an interval of the branch
-/// brackets its parameter and the interpolated frequency and radii agree with
-/// it to this (relative): the distinct cycles at one parameter value of this
-/// model differ by far more, and the interpolation over one step is good to less.
-const ON_BRANCH: f64 = 1e-2;
 
 /// What the search looked for and what it found, for the manifest.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -120,33 +115,26 @@ fn settings(s: &CycleSearch, ro: f64) -> SearchSettings {
     }
 }
 
-/// The id of a branch of `branches` with a cycle like `p` at its parameter.
+/// The id of the first of `branches` that has the cycle `p` at its parameter:
+/// solved there exactly from each bracketing interval ([`cycles_at`] with
+/// `periodic`, the settings `p` was solved with), and the same orbit as `p`
+/// ([`same_orbit`]). An interval that does not solve there (next to a fold)
+/// says nothing, and neither does a branch of another harmonic count (another
+/// truncation of the same cycles; a task's branches all have the search's).
 fn on_branch<'a>(
+    family: &JointFamily,
     p: &CyclePoint,
     branches: impl IntoIterator<Item = &'a CycleBranch>,
+    periodic: &PeriodicSettings,
 ) -> Option<usize> {
-    let near = |a: f64, b: f64, size: f64| (a - b).abs() <= ON_BRANCH * size;
-    let size = p.radii.iter().fold(0.0_f64, |m, r| m.max(*r));
-    branches.into_iter().find_map(|c| {
-        c.branch
-            .points
-            .windows(2)
-            .any(|w| {
-                let (a, b) = (&w[0], &w[1]);
-                if (a.lambda - p.lambda) * (b.lambda - p.lambda) > 0.0 || a.lambda == b.lambda {
-                    return false;
-                }
-                let t = (p.lambda - a.lambda) / (b.lambda - a.lambda);
-                let lerp = |x: f64, y: f64| x + t * (y - x);
-                near(lerp(a.omega, b.omega), p.omega, p.omega)
-                    && a.radii
-                        .iter()
-                        .zip(&b.radii)
-                        .zip(&p.radii)
-                        .all(|((x, y), r)| near(lerp(*x, *y), *r, size))
-            })
-            .then_some(c.id)
-    })
+    branches
+        .into_iter()
+        .filter(|c| c.harmonics == periodic.harmonics)
+        .find_map(|c| {
+            cycles_at(family, &c.branch, p.lambda, periodic)
+                .any(|q| q.is_ok_and(|q| same_orbit(&q, p)))
+                .then_some(c.id)
+        })
 }
 
 fn describe(a: &Attractor) -> String {
@@ -196,7 +184,7 @@ pub fn run(
         };
         let mut cycles = Vec::new();
         for f in &found.cycles {
-            let on = on_branch(&f.cycle, known.iter().chain(&new));
+            let on = on_branch(family, &f.cycle, known.iter().chain(&new), periodic);
             let mut ids = Vec::new();
             if on.is_none() {
                 for forward in [true, false] {

@@ -76,15 +76,8 @@ pub enum StartFrom {
     State,
 }
 
-/// Which self-excited cycle a run starts on.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum CycleChoice {
-    /// The stable cycle of smallest amplitude R1.
-    Small,
-    /// The stable cycle of largest amplitude R1.
-    Large,
-}
+/// Which self-excited cycle a run starts on (the machine's recipe).
+pub use joint_model::study::forced_start::CycleChoice;
 
 /// A component of the relative state `(u1, u2, u1', u2')` of (32).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
