@@ -6,14 +6,16 @@
 //! point, to its top.) And a second fold curve, of small cycles, that ends on the
 //! Hopf curve at its Bautin point.
 
+mod common;
 mod plane;
 
+use common::critical_pair;
 use continuation::codim2::{first_lyapunov_coefficient, CycleFoldPoint};
 use continuation::equilibrium::HopfPoint;
 use continuation::family::SystemFamily;
 use continuation::periodic::SpecialKind;
 use joint_model::family::{Coordinates, JointFamily2};
-use joint_model::{FixedPoint, Linearization, NormalizedParams};
+use joint_model::{FixedPoint, NormalizedParams};
 use plane::{fold_curve_tracker, hb_branch, line_study, locate, plane, ro, XC, YC};
 
 /// The lines where the curve's crossings are compared with 1-D studies.
@@ -97,14 +99,7 @@ fn line_studies_find_their_cycle_folds_on_the_curve() {
 
 /// The real part of the critical pair of joint-model's linearization.
 fn critical_real_part(xc: f64, yc: f64) -> f64 {
-    Linearization::at(&NormalizedParams::reference().with_tool(xc, yc))
-        .unwrap()
-        .eigenvalues()
-        .into_iter()
-        .filter(|l| l.im > 0.0)
-        .min_by(|a, b| a.re.abs().total_cmp(&b.re.abs()))
-        .unwrap()
-        .re
+    critical_pair(&NormalizedParams::reference().with_tool(xc, yc)).re
 }
 
 /// The small cycles of the Hopf point with the smaller |l1| at yc = 1.65 (just

@@ -5,57 +5,31 @@
 //! cycles against direct time integration (one period, and the attractor), Hill
 //! against monodromy multipliers, and the paper's n = 5 against more harmonics.
 
+mod common;
+
 use std::f64::consts::PI;
 use std::sync::OnceLock;
 
-use continuation::arclength::Settings;
-use continuation::convergence::harmonic_convergence;
-use continuation::equilibrium::{
-    equilibrium_branch, BranchEnd, EquilibriumBranch, EquilibriumSettings, HopfPoint,
+use common::{
+    attractor, base, critical_pair, cycle_return_error, dopri, equilibria, family, hb_state,
+    hurwitz_roots, relative, XC_RANGE, YC,
 };
+use continuation::convergence::harmonic_convergence;
+use continuation::equilibrium::{BranchEnd, EquilibriumBranch};
 use continuation::family::SystemFamily;
-use continuation::hb::{HarmonicBalance, Layout};
-use continuation::integrate::{Dopri5, Dopri5Work};
+use continuation::hb::Layout;
+use continuation::integrate::Dopri5Work;
 use continuation::periodic::{
     branch_from_hopf, repad, solve_cycle, CyclePoint, FloquetMethod, PeriodicBranch,
-    PeriodicSettings, PhaseCondition,
+    PeriodicSettings,
 };
 use continuation::vector_field::Jacobian;
-use joint_model::family::{Coordinates, JointFamily, Parameter};
-use joint_model::{motion, FixedPoint, Linearization, NormalizedParams};
+use joint_model::family::Coordinates;
+use joint_model::{motion, FixedPoint, Linearization};
 use nalgebra::Complex;
 
-const YC: f64 = 2.0;
-
-fn base() -> NormalizedParams {
-    NormalizedParams::reference()
-}
-
-fn family(coordinates: Coordinates) -> JointFamily {
-    JointFamily {
-        base: base(),
-        parameter: Parameter::Xc,
-        coordinates,
-    }
-}
-
 fn periodic_settings(harmonics: usize) -> PeriodicSettings {
-    PeriodicSettings {
-        harmonics,
-        scale: base().ro,
-        phase: PhaseCondition::FirstSine,
-        floquet: FloquetMethod::default(),
-        arclength: Settings {
-            initial_step: 0.01,
-            max_step: 0.05,
-            ..Settings::default()
-        },
-        lambda_min: -1.9,
-        lambda_max: -0.2,
-        max_points: 2000,
-        start_amplitude: 0.01,
-        lambda_tolerance: 1e-8,
-    }
+    common::periodic_settings(harmonics, FloquetMethod::default())
 }
 
 /// The equilibrium branch along xc and the cycle branch (n = 5) from its first
@@ -68,29 +42,15 @@ struct Reference {
 fn reference() -> &'static Reference {
     static REFERENCE: OnceLock<Reference> = OnceLock::new();
     REFERENCE.get_or_init(|| {
-        let ro = base().ro;
-        let x0 = FixedPoint::solve(&base().with_tool(-1.8, YC)).unwrap().z;
-        let es = EquilibriumSettings {
-            arclength: Settings {
-                max_step: 0.02,
-                ..Settings::default()
-            },
-            lambda_min: -1.8,
-            lambda_max: -0.3,
-            max_points: 1000,
-            scale: ro,
-            lambda_tolerance: 1e-10,
-        };
-        let equilibria =
-            equilibrium_branch(&family(Coordinates::Absolute), &x0, -1.8, true, &es).unwrap();
+        let equilibria = equilibria(1e-10);
         assert_eq!(equilibria.hopf.len(), 2, "{:?}", equilibria.hopf);
         // In relative coordinates the equilibrium is u = 0.
-        let hopf = HopfPoint {
-            x: vec![0.0; 2],
-            ..equilibria.hopf[0].clone()
-        };
-        let cycles =
-            branch_from_hopf(&family(Coordinates::Relative), &hopf, &periodic_settings(5)).unwrap();
+        let cycles = branch_from_hopf(
+            &family(Coordinates::Relative),
+            &relative(&equilibria.hopf[0]),
+            &periodic_settings(5),
+        )
+        .unwrap();
         Reference { equilibria, cycles }
     })
 }
@@ -99,34 +59,11 @@ fn linearization(xc: f64) -> Linearization {
     Linearization::at(&base().with_tool(xc, YC)).unwrap()
 }
 
-/// The Hurwitz determinant `a1 a2 a3 - a0 a3^2 - a1^2` of (43).
-fn hurwitz(xc: f64) -> f64 {
-    let [a0, a1, a2, a3] = linearization(xc).characteristic();
-    a1 * a2 * a3 - a0 * a3 * a3 - a1 * a1
-}
-
 #[test]
 fn hopf_points_are_eigenvalue_crossings_and_routh_hurwitz_sign_changes() {
     let hopf = &reference().equilibria.hopf;
     // Independent: bisection on the Routh-Hurwitz determinant from a scan.
-    let grid: Vec<f64> = (0..=150).map(|k| -1.8 + 0.01 * f64::from(k)).collect();
-    let mut roots = Vec::new();
-    for w in grid.windows(2) {
-        let (mut a, mut b) = (w[0], w[1]);
-        let fa = hurwitz(a);
-        if fa * hurwitz(b) >= 0.0 {
-            continue;
-        }
-        while b - a > 1e-13 {
-            let m = 0.5 * (a + b);
-            if hurwitz(m) * fa > 0.0 {
-                a = m;
-            } else {
-                b = m;
-            }
-        }
-        roots.push(0.5 * (a + b));
-    }
+    let roots = hurwitz_roots(YC, XC_RANGE);
     assert_eq!(roots.len(), 2, "{roots:?}");
     for (h, root) in hopf.iter().zip(&roots) {
         assert!((h.lambda - root).abs() < 1e-9, "{} vs {root}", h.lambda);
@@ -136,12 +73,7 @@ fn hopf_points_are_eigenvalue_crossings_and_routh_hurwitz_sign_changes() {
             .iter()
             .all(|&a| a > 0.0));
         // The defining condition: a pair +-i omega of the linearization there.
-        let pair = linearization(h.lambda)
-            .eigenvalues()
-            .into_iter()
-            .filter(|l| l.im > 0.0)
-            .min_by(|a, b| a.re.abs().total_cmp(&b.re.abs()))
-            .unwrap();
+        let pair = critical_pair(&base().with_tool(h.lambda, YC));
         assert!(pair.re.abs() < 1e-9, "{pair}");
         assert!(
             (pair.im - h.omega).abs() < 1e-9 * h.omega,
@@ -155,14 +87,6 @@ fn hopf_points_are_eigenvalue_crossings_and_routh_hurwitz_sign_changes() {
     assert!(!linearization(mid).routh_hurwitz());
     assert!(linearization(roots[0] - 0.01).routh_hurwitz());
     assert!(linearization(roots[1] + 0.01).routh_hurwitz());
-}
-
-fn solver() -> Dopri5 {
-    Dopri5 {
-        rtol: 1e-12,
-        atol: 1e-12 * base().ro,
-        ..Dopri5::default()
-    }
 }
 
 #[test]
@@ -179,7 +103,7 @@ fn absolute_and_relative_equations_give_the_same_motion() {
         let times: Vec<f64> = (1..=40).map(|k| 0.5 * f64::from(k)).collect();
         let (mut zs, mut us) = (Vec::new(), Vec::new());
         let mut work = Dopri5Work::new(4);
-        solver()
+        dopri(1e-12)
             .integrate_dense(
                 &fa,
                 0.0,
@@ -190,7 +114,7 @@ fn absolute_and_relative_equations_give_the_same_motion() {
                 &mut work,
             )
             .unwrap();
-        solver()
+        dopri(1e-12)
             .integrate_dense(
                 &fr,
                 0.0,
@@ -233,35 +157,6 @@ fn resolve(p: &CyclePoint, harmonics: usize, floquet: FloquetMethod) -> CyclePoi
     .unwrap()
 }
 
-/// The first-order state of a cycle at t = 0 (relative coordinates).
-fn initial_state(p: &CyclePoint, harmonics: usize) -> Vec<f64> {
-    let ro = base().ro;
-    let hb = HarmonicBalance::new(2, harmonics, 3, ro);
-    let q: Vec<f64> = p.coefficients.iter().map(|c| c / ro).collect();
-    let mut x = vec![0.0; 4];
-    hb.state_at(&q, p.omega, 0.0, &mut x);
-    x
-}
-
-/// `|x(T) - x(0)| / |x(0)|` along the ODE from the HB state of `p`.
-fn return_error(p: &CyclePoint, harmonics: usize) -> f64 {
-    let sys = family(Coordinates::Relative).system(p.lambda).unwrap();
-    let field = sys.first_order().unwrap();
-    let x0 = initial_state(p, harmonics);
-    let mut x = x0.clone();
-    solver()
-        .integrate(
-            &field,
-            0.0,
-            &mut x,
-            2.0 * PI / p.omega,
-            &mut Dopri5Work::new(4),
-        )
-        .unwrap();
-    let norm = |v: &mut dyn Iterator<Item = f64>| v.map(|c| c * c).sum::<f64>().sqrt();
-    norm(&mut x.iter().zip(&x0).map(|(a, b)| a - b)) / norm(&mut x0.iter().copied())
-}
-
 /// Every 15th point of the branch: about fifteen, on every stretch.
 fn sample() -> impl Iterator<Item = &'static CyclePoint> {
     reference().cycles.points.iter().step_by(15)
@@ -271,7 +166,7 @@ fn sample() -> impl Iterator<Item = &'static CyclePoint> {
 fn one_period_from_the_hb_state_returns_to_it() {
     for p in sample() {
         let accuracy = p.multipliers.accuracy().expect("monodromy multipliers");
-        let five = return_error(p, 5);
+        let five = cycle_return_error(p, 5);
         // Within two orders of magnitude of the accuracy norm (above the floor of
         // the monodromy integration), and small.
         assert!(
@@ -281,7 +176,7 @@ fn one_period_from_the_hb_state_returns_to_it() {
         );
         assert!(five < 5e-3, "xc {}: {five:e}", p.lambda);
         // It is the truncation: with n = 9 it is far smaller.
-        let nine = return_error(&resolve(p, 9, FloquetMethod::default()), 9);
+        let nine = cycle_return_error(&resolve(p, 9, FloquetMethod::default()), 9);
         assert!(
             nine < (five / 5.0).max(1e-8),
             "xc {}: {nine:e} vs {five:e}",
@@ -289,53 +184,6 @@ fn one_period_from_the_hb_state_returns_to_it() {
         );
         assert!(nine < 3e-5, "xc {}: {nine:e}", p.lambda);
     }
-}
-
-/// Radii and frequency of the motion that direct integration from `x` settles on.
-fn attractor(xc: f64, x: &mut [f64], period_guess: f64) -> ([f64; 2], f64) {
-    let sys = family(Coordinates::Relative).system(xc).unwrap();
-    let field = sys.first_order().unwrap();
-    let mut work = Dopri5Work::new(4);
-    let transient = 150.0 * period_guess;
-    solver()
-        .integrate(&field, 0.0, x, transient, &mut work)
-        .unwrap();
-    let span = 10.0 * period_guess;
-    let count = 40_000;
-    let times: Vec<f64> = (0..=count)
-        .map(|k| transient + span * f64::from(k) / f64::from(count))
-        .collect();
-    let mut samples = Vec::with_capacity(times.len());
-    solver()
-        .integrate_dense(
-            &field,
-            transient,
-            x,
-            transient + span,
-            &times,
-            |t, s| samples.push((t, s[0], s[1])),
-            &mut work,
-        )
-        .unwrap();
-    let extent = |pick: fn(&(f64, f64, f64)) -> f64| {
-        let (lo, hi) = samples
-            .iter()
-            .map(pick)
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
-                (l.min(v), h.max(v))
-            });
-        (0.5 * (hi - lo), 0.5 * (hi + lo))
-    };
-    let ((r1, b1), (r2, _)) = (extent(|s| s.1), extent(|s| s.2));
-    // Upward crossings of u1 through its bias, by linear interpolation.
-    let crossings: Vec<f64> = samples
-        .windows(2)
-        .filter(|w| w[0].1 < b1 && w[1].1 >= b1)
-        .map(|w| w[0].0 + (b1 - w[0].1) / (w[1].1 - w[0].1) * (w[1].0 - w[0].0))
-        .collect();
-    let periods = (crossings.len() - 1) as f64;
-    let omega = 2.0 * PI * periods / (crossings.last().unwrap() - crossings[0]);
-    ([r1, r2], omega)
 }
 
 #[test]
@@ -363,7 +211,7 @@ fn stable_cycles_are_the_attractors_of_direct_integration() {
         assert!(hb.stable);
         // Start nearby: the HB state, 10% larger in displacement, 5% smaller in
         // velocity.
-        let mut x = initial_state(&hb, 5);
+        let mut x = hb_state(&hb, 2, 5);
         for (k, v) in x.iter_mut().enumerate() {
             *v *= if k < 2 { 1.1 } else { 0.95 };
         }

@@ -6,10 +6,12 @@
 //! curve crosses those lines nowhere else), and a line below the curve's lowest
 //! point, where a 1-D study finds no Hopf point.
 
+mod common;
 mod plane;
 
 use std::sync::OnceLock;
 
+use common::{critical_pair, hurwitz};
 use continuation::arclength::{Settings, Tracker};
 use continuation::codim2::{
     first_lyapunov_coefficient, HopfCurve, HopfCurvePoint, HopfCurveTests, TwoParameterFamily,
@@ -112,18 +114,17 @@ fn curve() -> &'static Curve {
 fn routh_hurwitz_vanishes_along_the_curve() {
     let curve = curve();
     for c in &curve.points {
-        let lin =
-            Linearization::at(&NormalizedParams::reference().with_tool(c.first, c.second)).unwrap();
-        let [a0, a1, a2, a3] = lin.characteristic();
-        let hurwitz = a1 * a2 * a3 - a0 * a3 * a3 - a1 * a1;
+        let at = NormalizedParams::reference().with_tool(c.first, c.second);
+        let (hurwitz, scale) = hurwitz(&at);
         assert!(
-            hurwitz.abs() < 1e-9 * (a1 * a2 * a3),
+            hurwitz.abs() < 1e-9 * scale,
             "({}, {}): {hurwitz:e}",
             c.first,
             c.second
         );
         // And it is the Hopf pair: the coefficients stay positive.
-        assert!([a0, a1, a2, a3].iter().all(|&a| a > 0.0));
+        let coefficients = Linearization::at(&at).unwrap().characteristic();
+        assert!(coefficients.iter().all(|&a| a > 0.0));
     }
 }
 
@@ -135,12 +136,7 @@ fn frequency_and_zero_hopf_test_agree_with_the_linearization() {
         let lin = Linearization::at(&p).unwrap();
         // The pair +-i w of (41) (w is also the Bogdanov-Takens test: no such
         // point while it stays away from zero).
-        let pair = lin
-            .eigenvalues()
-            .into_iter()
-            .filter(|l| l.im > 0.0)
-            .min_by(|a, b| a.re.abs().total_cmp(&b.re.abs()))
-            .unwrap();
+        let pair = critical_pair(&p);
         assert!(
             (pair.im - c.omega).abs() < 1e-8 * c.omega,
             "{pair} {}",

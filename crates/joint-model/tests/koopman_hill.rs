@@ -3,70 +3,28 @@
 //! integration: the multipliers at every point, the accuracy norm, the stability
 //! verdicts, and the located folds and tori of the branch followed with each.
 
+mod common;
+
 use std::sync::OnceLock;
 
-use continuation::arclength::Settings;
-use continuation::equilibrium::{equilibrium_branch, EquilibriumSettings, HopfPoint};
+use common::{equilibria, family, relative};
+use continuation::equilibrium::HopfPoint;
 use continuation::integrate::Dopri5;
 use continuation::periodic::{
     branch_from_hopf, solve_cycle, CyclePoint, FloquetMethod, PeriodicBranch, PeriodicSettings,
-    PhaseCondition, SpecialKind,
+    SpecialKind,
 };
-use joint_model::family::{Coordinates, JointFamily, Parameter};
-use joint_model::{FixedPoint, NormalizedParams};
+use joint_model::family::Coordinates;
 
-const YC: f64 = 2.0;
-
-fn family(coordinates: Coordinates) -> JointFamily {
-    JointFamily {
-        base: NormalizedParams::reference(),
-        parameter: Parameter::Xc,
-        coordinates,
-    }
-}
-
+/// The reference cycle branches (n = 5) with the Floquet method `floquet`.
 fn periodic_settings(floquet: FloquetMethod) -> PeriodicSettings {
-    PeriodicSettings {
-        harmonics: 5,
-        scale: NormalizedParams::reference().ro,
-        phase: PhaseCondition::FirstSine,
-        floquet,
-        arclength: Settings {
-            initial_step: 0.01,
-            max_step: 0.05,
-            ..Settings::default()
-        },
-        lambda_min: -1.9,
-        lambda_max: -0.2,
-        max_points: 2000,
-        start_amplitude: 0.01,
-        lambda_tolerance: 1e-8,
-    }
+    common::periodic_settings(5, floquet)
 }
 
 /// The first Hopf point of the equilibrium branch, in relative coordinates.
 fn hopf() -> &'static HopfPoint {
     static HOPF: OnceLock<HopfPoint> = OnceLock::new();
-    HOPF.get_or_init(|| {
-        let base = NormalizedParams::reference();
-        let x0 = FixedPoint::solve(&base.with_tool(-1.8, YC)).unwrap().z;
-        let es = EquilibriumSettings {
-            arclength: Settings {
-                max_step: 0.02,
-                ..Settings::default()
-            },
-            lambda_min: -1.8,
-            lambda_max: -0.3,
-            max_points: 1000,
-            scale: base.ro,
-            lambda_tolerance: 1e-10,
-        };
-        let eq = equilibrium_branch(&family(Coordinates::Absolute), &x0, -1.8, true, &es).unwrap();
-        HopfPoint {
-            x: vec![0.0; 2],
-            ..eq.hopf[0].clone()
-        }
-    })
+    HOPF.get_or_init(|| relative(&equilibria(1e-10).hopf[0]))
 }
 
 fn branch(floquet: FloquetMethod) -> PeriodicBranch {

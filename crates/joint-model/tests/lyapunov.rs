@@ -6,58 +6,26 @@
 //! continuation's Jacobian); and the branch is stable where l1 < 0. (Measured:
 //! the slopes agree to 3e-4 at both points and in both coordinates.)
 
+mod common;
+
+use common::{base, critical_pair, equilibria, family, periodic_settings, relative, YC};
 use continuation::arclength::Settings;
 use continuation::codim2::first_lyapunov_coefficient;
-use continuation::equilibrium::{equilibrium_branch, EquilibriumSettings, HopfPoint};
+use continuation::equilibrium::HopfPoint;
 use continuation::family::SystemFamily;
 use continuation::hb::{Layout, Part};
-use continuation::periodic::{branch_from_hopf, FloquetMethod, PeriodicSettings, PhaseCondition};
-use joint_model::family::{Coordinates, JointFamily, Parameter};
-use joint_model::{FixedPoint, Linearization, NormalizedParams};
-
-const YC: f64 = 2.0;
-
-fn base() -> NormalizedParams {
-    NormalizedParams::reference()
-}
-
-fn family(coordinates: Coordinates) -> JointFamily {
-    JointFamily {
-        base: base().with_tool(-1.5, YC),
-        parameter: Parameter::Xc,
-        coordinates,
-    }
-}
+use continuation::periodic::{branch_from_hopf, FloquetMethod, PeriodicSettings};
+use joint_model::family::Coordinates;
 
 fn hopf_points() -> Vec<HopfPoint> {
-    let x0 = FixedPoint::solve(&base().with_tool(-1.8, YC)).unwrap().z;
-    let settings = EquilibriumSettings {
-        arclength: Settings {
-            max_step: 0.02,
-            ..Settings::default()
-        },
-        lambda_min: -1.8,
-        lambda_max: -0.3,
-        max_points: 1000,
-        scale: base().ro,
-        lambda_tolerance: 1e-11,
-    };
-    let branch =
-        equilibrium_branch(&family(Coordinates::Absolute), &x0, -1.8, true, &settings).unwrap();
+    let branch = equilibria(1e-11);
     assert_eq!(branch.hopf.len(), 2, "{:?}", branch.hopf);
     branch.hopf
 }
 
 /// The real part of the critical pair of joint-model's linearization at xc.
 fn critical_real_part(xc: f64) -> f64 {
-    Linearization::at(&base().with_tool(xc, YC))
-        .unwrap()
-        .eigenvalues()
-        .into_iter()
-        .filter(|l| l.im > 0.0)
-        .min_by(|a, b| a.re.abs().total_cmp(&b.re.abs()))
-        .unwrap()
-        .re
+    critical_pair(&base().with_tool(xc, YC)).re
 }
 
 /// Least-squares `y = k1 d + k2 d^2`; returns `k1`.
@@ -75,7 +43,7 @@ fn linear_slope(samples: &[(f64, f64)]) -> f64 {
 
 #[test]
 fn l1_predicts_the_amplitude_growth_of_the_hb_branch() {
-    let ro = base().ro;
+    let ro = common::ro();
     for hopf in hopf_points() {
         let abs = family(Coordinates::Absolute).system(hopf.lambda).unwrap();
         let lyap = first_lyapunov_coefficient(&abs, &hopf.x).unwrap();
@@ -94,28 +62,20 @@ fn l1_predicts_the_amplitude_growth_of_the_hb_branch() {
         let h = 1e-5;
         let speed =
             (critical_real_part(hopf.lambda + h) - critical_real_part(hopf.lambda - h)) / (2.0 * h);
+        // Small steps from a small first amplitude: many points where the
+        // amplitude is still small.
         let settings = PeriodicSettings {
-            harmonics: 5,
-            scale: ro,
-            phase: PhaseCondition::FirstSine,
-            floquet: FloquetMethod::Hill,
             arclength: Settings {
                 initial_step: 0.0005,
                 max_step: 0.002,
                 ..Settings::default()
             },
-            lambda_min: -1.9,
-            lambda_max: -0.2,
             max_points: 40,
             start_amplitude: 0.005,
-            lambda_tolerance: 1e-8,
-        };
-        let rel_hopf = HopfPoint {
-            x: vec![0.0; 2],
-            ..hopf.clone()
+            ..periodic_settings(5, FloquetMethod::Hill)
         };
         let cycles =
-            branch_from_hopf(&family(Coordinates::Relative), &rel_hopf, &settings).unwrap();
+            branch_from_hopf(&family(Coordinates::Relative), &relative(&hopf), &settings).unwrap();
         let layout = Layout {
             dofs: 2,
             harmonics: 5,

@@ -6,10 +6,12 @@
 //! along every Hopf curve, and the fold-of-cycles curve that ends on a Hopf curve
 //! at its Bautin point.
 
+mod common;
 mod plane;
 
 use std::sync::OnceLock;
 
+use common::hurwitz;
 use continuation::equilibrium::{BranchEnd, HopfPoint};
 use continuation::periodic::{PeriodicBranch, SpecialKind};
 use continuation::plane::{
@@ -194,11 +196,10 @@ fn the_hopf_curve_satisfies_routh_hurwitz_along_its_length() {
     assert!(hopf.points.len() > 50, "{}", hopf.points.len());
     for p in &hopf.points {
         let at = NormalizedParams::reference().with_tool(p.first, p.second);
-        let [a0, a1, a2, a3] = Linearization::at(&at).unwrap().characteristic();
         // (43): a1 a2 a3 - a0 a3^2 - a1^2 = 0 on the boundary of (42).
-        let hurwitz = a1 * a2 * a3 - a0 * a3 * a3 - a1 * a1;
+        let (hurwitz, scale) = hurwitz(&at);
         assert!(
-            hurwitz.abs() < 1e-9 * (a1 * a2 * a3),
+            hurwitz.abs() < 1e-9 * scale,
             "({}, {}): {hurwitz:e}",
             p.first,
             p.second

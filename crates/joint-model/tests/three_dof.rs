@@ -4,22 +4,18 @@
 //! and z3 must follow (30) driven by it. The same decoupling checks (27) taken as
 //! a new machine model through the whole continuation path (docs/extending.md).
 
-use std::f64::consts::PI;
+mod common;
 
-use continuation::arclength::Settings;
-use continuation::equilibrium::{equilibrium_branch, EquilibriumSettings};
+use common::{critical_pair, equilibrium_settings, hb_state, periodic_settings, return_error};
+use continuation::equilibrium::equilibrium_branch;
 use continuation::family::FamilyError;
 use continuation::forced::{simulate, RunSettings};
-use continuation::hb::HarmonicBalance;
-use continuation::integrate::{Dopri5, Dopri5Work};
-use continuation::periodic::{
-    branch_from_hopf, CyclePoint, FloquetMethod, PeriodicSettings, PhaseCondition,
-};
+use continuation::periodic::{branch_from_hopf, CyclePoint, FloquetMethod, PeriodicSettings};
 use continuation::polynomial::PolynomialSystem;
 use continuation::vector_field::VectorField;
 use joint_model::forced::{forcing_period, integrator, PAPER_CASES};
 use joint_model::motion::{absolute, three_dof, three_dof_equilibrium};
-use joint_model::{FixedPoint, Linearization, NormalizedParams};
+use joint_model::{FixedPoint, NormalizedParams};
 
 #[test]
 fn three_dof_run_with_the_screw_on_axis_is_the_two_dof_run() {
@@ -89,33 +85,13 @@ fn three_dof_in_xc(xc: f64) -> Result<PolynomialSystem, FamilyError> {
 
 /// `|x(T) - x(0)|` over the cycle's amplitude `|x(0) - (z_rest, 0)|`, along the
 /// 3-DOF field from the harmonic-balance state of `p` at t = 0.
-fn return_error(p: &CyclePoint, harmonics: usize) -> f64 {
-    let ro = NormalizedParams::reference().ro;
-    let hb = HarmonicBalance::new(3, harmonics, 3, ro);
-    let q: Vec<f64> = p.coefficients.iter().map(|c| c / ro).collect();
-    let mut x0 = vec![0.0; 6];
-    hb.state_at(&q, p.omega, 0.0, &mut x0);
+fn cycle_return_error(p: &CyclePoint, harmonics: usize) -> f64 {
     let sys = three_dof_in_xc(p.lambda).unwrap();
     let field = sys.first_order().unwrap();
-    let solver = Dopri5 {
-        rtol: 1e-12,
-        atol: 1e-12 * ro,
-        ..Dopri5::default()
-    };
-    let mut x = x0.clone();
-    solver
-        .integrate(
-            &field,
-            0.0,
-            &mut x,
-            2.0 * PI / p.omega,
-            &mut Dopri5Work::new(6),
-        )
-        .unwrap();
-    let rest = three_dof_equilibrium(&on_axis(p.lambda)).unwrap();
-    let norm = |v: &mut dyn Iterator<Item = f64>| v.map(|c| c * c).sum::<f64>().sqrt();
-    let amplitude = norm(&mut (0..6).map(|i| x0[i] - if i < 3 { rest[i] } else { 0.0 }));
-    norm(&mut x.iter().zip(&x0).map(|(a, b)| a - b)) / amplitude
+    let z = three_dof_equilibrium(&on_axis(p.lambda)).unwrap();
+    let rest = [z[0], z[1], z[2], 0.0, 0.0, 0.0];
+    let period = std::f64::consts::TAU / p.omega;
+    return_error(&field, &hb_state(p, 3, harmonics), &rest, period)
 }
 
 /// A polynomial machine model through the whole path, on the 3-DOF system (27):
@@ -129,27 +105,11 @@ fn return_error(p: &CyclePoint, harmonics: usize) -> f64 {
 fn three_dof_model_from_equilibria_to_hopf_to_cycles() {
     let ro = NormalizedParams::reference().ro;
     let start = three_dof_equilibrium(&on_axis(-1.8)).unwrap();
-    let es = EquilibriumSettings {
-        arclength: Settings {
-            max_step: 0.02,
-            ..Settings::default()
-        },
-        lambda_min: -1.8,
-        lambda_max: -0.3,
-        max_points: 1000,
-        scale: ro,
-        lambda_tolerance: 1e-10,
-    };
+    let es = equilibrium_settings(1e-10);
     let equilibria = equilibrium_branch(&three_dof_in_xc, &start, -1.8, true, &es).unwrap();
     assert_eq!(equilibria.hopf.len(), 2, "{:?}", equilibria.hopf);
     for h in &equilibria.hopf {
-        let pair = Linearization::at(&on_axis(h.lambda))
-            .unwrap()
-            .eigenvalues()
-            .into_iter()
-            .filter(|l| l.im > 0.0)
-            .min_by(|a, b| a.re.abs().total_cmp(&b.re.abs()))
-            .unwrap();
+        let pair = critical_pair(&on_axis(h.lambda));
         assert!(pair.re.abs() < 1e-8, "xc {}: {pair}", h.lambda);
         assert!(
             (pair.im - h.omega).abs() < 1e-8 * h.omega,
@@ -161,27 +121,15 @@ fn three_dof_model_from_equilibria_to_hopf_to_cycles() {
     assert!(equilibria.hopf[0].destabilizing && !equilibria.hopf[1].destabilizing);
 
     let settings = PeriodicSettings {
-        harmonics: 5,
-        scale: ro,
-        phase: PhaseCondition::FirstSine,
-        floquet: FloquetMethod::Hill,
-        arclength: Settings {
-            initial_step: 0.01,
-            max_step: 0.05,
-            ..Settings::default()
-        },
-        lambda_min: -1.9,
-        lambda_max: -0.2,
         max_points: 40,
-        start_amplitude: 0.01,
-        lambda_tolerance: 1e-8,
+        ..periodic_settings(5, FloquetMethod::Hill)
     };
     let cycles = branch_from_hopf(&three_dof_in_xc, &equilibria.hopf[0], &settings).unwrap();
     assert_eq!(cycles.points.len(), 40, "{:?}", cycles.end);
     for p in cycles.points.iter().step_by(13) {
         // The cycle has grown off the Hopf point and drives the screw (30).
         assert!(p.radii[0] > 1e-3 * ro && p.radii[2] > 0.0, "{:?}", p.radii);
-        let error = return_error(p, 5);
+        let error = cycle_return_error(p, 5);
         assert!(error < 5e-3, "xc {}: {error:e}", p.lambda);
     }
 }
