@@ -12,7 +12,7 @@ use std::sync::OnceLock;
 
 use common::{
     attractor, base, critical_pair, cycle_return_error, dopri, equilibria, family, hb_state,
-    hurwitz_roots, relative, XC_RANGE, YC,
+    hurwitz_roots, paired_distance, relative, XC_RANGE, YC,
 };
 use continuation::convergence::harmonic_convergence;
 use continuation::equilibrium::{BranchEnd, EquilibriumBranch};
@@ -26,7 +26,6 @@ use continuation::periodic::{
 use continuation::vector_field::Jacobian;
 use joint_model::family::Coordinates;
 use joint_model::{motion, FixedPoint, Linearization};
-use nalgebra::Complex;
 
 fn periodic_settings(harmonics: usize) -> PeriodicSettings {
     common::periodic_settings(harmonics, FloquetMethod::default())
@@ -232,23 +231,10 @@ fn stable_cycles_are_the_attractors_of_direct_integration() {
 
 /// The largest distance between paired multipliers, the trivial ones excluded.
 fn nontrivial_distance(a: &CyclePoint, b: &CyclePoint) -> f64 {
-    let (x, y): (Vec<Complex<f64>>, Vec<Complex<f64>>) = (
+    paired_distance(
         a.multipliers.nontrivial().collect(),
         b.multipliers.nontrivial().collect(),
-    );
-    let mut free = y;
-    let mut worst = 0.0_f64;
-    for m in x {
-        let (k, d) = free
-            .iter()
-            .enumerate()
-            .map(|(k, v)| (k, (m - v).norm()))
-            .min_by(|p, q| p.1.total_cmp(&q.1))
-            .unwrap();
-        worst = worst.max(d);
-        free.swap_remove(k);
-    }
-    worst
+    )
 }
 
 #[test]

@@ -7,7 +7,7 @@ mod common;
 
 use std::sync::OnceLock;
 
-use common::{equilibria, family, relative};
+use common::{equilibria, family, paired_distance, relative};
 use continuation::equilibrium::HopfPoint;
 use continuation::integrate::Dopri5;
 use continuation::periodic::{
@@ -56,19 +56,7 @@ fn resolve(p: &CyclePoint, floquet: FloquetMethod) -> CyclePoint {
 
 /// The largest distance between greedily paired multipliers.
 fn distance(a: &CyclePoint, b: &CyclePoint) -> f64 {
-    let mut free = b.multipliers.values.clone();
-    let mut worst = 0.0_f64;
-    for m in &a.multipliers.values {
-        let (k, d) = free
-            .iter()
-            .enumerate()
-            .map(|(k, v)| (k, (m - v).norm()))
-            .min_by(|p, q| p.1.total_cmp(&q.1))
-            .unwrap();
-        worst = worst.max(d);
-        free.swap_remove(k);
-    }
-    worst
+    paired_distance(a.multipliers.values.clone(), b.multipliers.values.clone())
 }
 
 /// A tight monodromy integration, the reference.

@@ -247,3 +247,20 @@ pub fn attractor(xc: f64, x: &mut [f64], period_guess: f64) -> ([f64; 2], f64) {
     let omega = std::f64::consts::TAU * periods / (crossings.last().unwrap() - crossings[0]);
     ([r1, r2], omega)
 }
+
+/// The largest distance between the multipliers `x` and `y`, each of `x`
+/// paired greedily with the nearest of `y` not yet taken.
+pub fn paired_distance(x: Vec<Complex<f64>>, mut y: Vec<Complex<f64>>) -> f64 {
+    let mut worst = 0.0_f64;
+    for m in x {
+        let (k, d) = y
+            .iter()
+            .enumerate()
+            .map(|(k, v)| (k, (m - v).norm()))
+            .min_by(|p, q| p.1.total_cmp(&q.1))
+            .unwrap();
+        worst = worst.max(d);
+        y.swap_remove(k);
+    }
+    worst
+}
