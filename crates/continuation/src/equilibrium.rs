@@ -90,6 +90,11 @@ pub struct EquilibriumBranch {
 }
 
 /// `K(lambda) u + N(u) - f0(lambda) = 0`, scaled by `scale`.
+///
+/// The corrector's residuals and Jacobians take the family's
+/// [`SystemFamily::statics`], the evaluation of a point its whole system: some
+/// twelve static systems a point (three a Newton step, for the parameter
+/// derivative) and one whole one.
 struct StaticProblem<'a, F: SystemFamily + ?Sized> {
     family: &'a F,
     dofs: usize,
@@ -97,10 +102,19 @@ struct StaticProblem<'a, F: SystemFamily + ?Sized> {
     u: Vec<f64>,
     r_aux: Vec<f64>,
     kt: Vec<f64>,
+    /// The static system of the last residual or linearization.
+    statics: LastSystem,
+    /// The whole system of the last evaluated point.
     last: LastSystem,
 }
 
 impl<F: SystemFamily + ?Sized> StaticProblem<'_, F> {
+    /// The static system at `lambda`, kept or new; give it back to `self.statics`.
+    fn take_statics(&mut self, lambda: f64) -> Result<PolynomialSystem, ProblemError> {
+        let family = self.family;
+        self.statics.take_with(lambda, |l| family.statics(l))
+    }
+
     /// The scaled residual of `sys` at the scaled unknowns `x` (leaves `u = scale x`).
     fn eval(&mut self, sys: &PolynomialSystem, x: &[f64], r: &mut [f64]) {
         for (u, xi) in self.u.iter_mut().zip(x) {
@@ -117,9 +131,9 @@ impl<F: SystemFamily + ?Sized> Problem for StaticProblem<'_, F> {
     }
 
     fn residual(&mut self, x: &[f64], lambda: f64, r: &mut [f64]) -> Result<(), ProblemError> {
-        let sys = self.last.take(self.family, lambda)?;
+        let sys = self.take_statics(lambda)?;
         self.eval(&sys, x, r);
-        self.last.keep(lambda, sys);
+        self.statics.keep(lambda, sys);
         Ok(())
     }
 
@@ -132,7 +146,7 @@ impl<F: SystemFamily + ?Sized> Problem for StaticProblem<'_, F> {
         jl: &mut [f64],
     ) -> Result<(), ProblemError> {
         let n = self.dofs;
-        let sys = self.last.take(self.family, lambda)?;
+        let sys = self.take_statics(lambda)?;
         // The buffer goes back into `self` before an error is returned.
         let mut aux = std::mem::take(&mut self.r_aux);
         let derivative = parameter_derivative(self, x, lambda, jl, &mut aux);
@@ -145,7 +159,7 @@ impl<F: SystemFamily + ?Sized> Problem for StaticProblem<'_, F> {
                 jx[(i, j)] = self.kt[i * n + j];
             }
         }
-        self.last.keep(lambda, sys);
+        self.statics.keep(lambda, sys);
         Ok(())
     }
 }
@@ -329,6 +343,7 @@ pub fn observed_equilibrium_branch<F: SystemFamily + ?Sized>(
         u: vec![0.0; n],
         r_aux: vec![0.0; n],
         kt: vec![0.0; n * n],
+        statics: LastSystem::default(),
         last: LastSystem::default(),
     };
     let mut direction = vec![0.0; n + 1];

@@ -20,6 +20,17 @@ pub struct FamilyError {
 pub trait SystemFamily: Sync {
     /// The system at `lambda`.
     fn system(&self, lambda: f64) -> Result<PolynomialSystem, FamilyError>;
+
+    /// A system at `lambda` whose static part (the stiffness `K`, the nonlinear
+    /// terms and the load `f0`) is that of [`SystemFamily::system`], bit for bit;
+    /// its mass and damping may be anything (e.g. a
+    /// [`PolynomialSystem::statics`]). The equilibrium corrector's residuals and
+    /// tangent stiffness use nothing else, and build some twelve systems a point:
+    /// a model whose damping costs far more than its statics (the joint's depends
+    /// on its fixed point) builds a cheaper one here. By default the whole system.
+    fn statics(&self, lambda: f64) -> Result<PolynomialSystem, FamilyError> {
+        self.system(lambda)
+    }
 }
 
 impl<F: Fn(f64) -> Result<PolynomialSystem, FamilyError> + Sync> SystemFamily for F {

@@ -5,7 +5,7 @@
 //! fixed point).
 
 use crate::arclength::ProblemError;
-use crate::family::SystemFamily;
+use crate::family::{FamilyError, SystemFamily};
 use crate::polynomial::PolynomialSystem;
 
 /// The last system built, with its parameter.
@@ -20,9 +20,19 @@ impl LastSystem {
         family: &F,
         lambda: f64,
     ) -> Result<PolynomialSystem, ProblemError> {
+        self.take_with(lambda, |l| family.system(l))
+    }
+
+    /// [`LastSystem::take`] with `build` in place of the family's `system`
+    /// (e.g. its [`SystemFamily::statics`]); a cache holds one kind of system.
+    pub(crate) fn take_with(
+        &mut self,
+        lambda: f64,
+        build: impl FnOnce(f64) -> Result<PolynomialSystem, FamilyError>,
+    ) -> Result<PolynomialSystem, ProblemError> {
         match self.0.take() {
             Some((at, sys)) if at.to_bits() == lambda.to_bits() => Ok(sys),
-            _ => Ok(family.system(lambda)?),
+            _ => Ok(build(lambda)?),
         }
     }
 

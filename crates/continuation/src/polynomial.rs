@@ -135,6 +135,51 @@ impl PolynomialSystem {
         forcing: Vec<f64>,
         forcing_frequency: f64,
     ) -> Result<Self, PolynomialError> {
+        let mut sys = Self::compiled(
+            mass,
+            damping,
+            stiffness,
+            terms,
+            load,
+            forcing,
+            forcing_frequency,
+        )?;
+        sys.inverted = Inverted::of(&sys.mass, &sys.damping, &sys.stiffness);
+        Ok(sys)
+    }
+
+    /// The static system `K u + N(u) = f0` alone: zero mass and damping, no
+    /// forcing and so no first-order form ([`PolynomialSystem::first_order`] is
+    /// `None`). What an equilibrium corrector evaluates, without the inversion of
+    /// the mass matrix [`PolynomialSystem::new`] makes.
+    pub fn statics(
+        stiffness: Mat<f64>,
+        terms: Vec<Monomial>,
+        load: Vec<f64>,
+    ) -> Result<Self, PolynomialError> {
+        let n = stiffness.nrows();
+        Self::compiled(
+            Mat::zeros(n, n),
+            Mat::zeros(n, n),
+            stiffness,
+            terms,
+            load,
+            vec![0.0; n],
+            0.0,
+        )
+    }
+
+    /// The system with its sizes checked and its monomials compiled, not yet
+    /// inverted.
+    fn compiled(
+        mass: Mat<f64>,
+        damping: Mat<f64>,
+        stiffness: Mat<f64>,
+        terms: Vec<Monomial>,
+        load: Vec<f64>,
+        forcing: Vec<f64>,
+        forcing_frequency: f64,
+    ) -> Result<Self, PolynomialError> {
         let n = mass.nrows();
         if n > MAX_DOFS {
             return Err(PolynomialError::TooManyDofs { dofs: n });
@@ -187,12 +232,11 @@ impl PolynomialSystem {
                 });
             }
         }
-        let inverted = Inverted::of(&mass, &damping, &stiffness);
         Ok(Self {
             mass,
             damping,
             stiffness,
-            inverted,
+            inverted: None,
             terms,
             load,
             forcing,

@@ -190,13 +190,30 @@ impl SystemFamily for JointFamily {
         // The relative form is evaluated many times per branch point (Newton, the
         // parameter derivative); it takes the fixed point by Newton from the
         // approximation alone. Its uniqueness is checked where the equilibrium
-        // branch is computed (absolute form, `FixedPoint::solve` at every point).
+        // branch is computed (absolute form, `FixedPoint::solve` at every
+        // evaluated point).
         let sys = match self.coordinates {
             Coordinates::Absolute => motion::absolute(&p),
             Coordinates::Relative => FixedPoint::newton_from_approximation(&p)
                 .map_err(ModelError::from)
                 .and_then(|fp| Linearization::around(&p, fp))
                 .and_then(|lin| motion::relative_at(&p, &lin)),
+        };
+        sys.map_err(|e| FamilyError {
+            lambda,
+            message: e.to_string(),
+        })
+    }
+
+    /// The absolute system's statics need no fixed point (its damping does):
+    /// [`motion::absolute_statics`], the parameters validated as the whole
+    /// system's are. The fixed point, its uniqueness and the damping are checked
+    /// when the point is evaluated. The relative system's statics are the whole.
+    fn statics(&self, lambda: f64) -> Result<PolynomialSystem, FamilyError> {
+        let p = self.params(lambda);
+        let sys = match self.coordinates {
+            Coordinates::Absolute => motion::absolute_statics(&p),
+            Coordinates::Relative => return self.system(lambda),
         };
         sys.map_err(|e| FamilyError {
             lambda,

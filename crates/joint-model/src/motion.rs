@@ -59,18 +59,37 @@ fn contact_cubic(s: f64, dofs: usize) -> Vec<Monomial> {
 /// forcing `-Q (fy, fa) eps cos(Omega t)`. The damping is that of the fixed point.
 pub fn absolute(p: &NormalizedParams) -> Result<PolynomialSystem, ModelError> {
     let lin = Linearization::at(p)?;
-    let k_in = crate::stiffness::cutting(p);
+    let (k_in, load) = absolute_statics_parts(p);
     let f = [p.q * p.fy, p.q * p.fa()];
     PolynomialSystem::new(
         dense(&lin.mass),
         dense(&lin.damping),
-        dense(&k_in),
+        k_in,
         contact_cubic(p.stiffness, 2),
-        vec![-f[0] * p.ro, -f[1] * p.ro],
+        load,
         vec![-f[0] * p.eps, -f[1] * p.eps],
         p.omega,
     )
     .map_err(polynomial_error)
+}
+
+/// The static system of [`absolute`], `K_in z + N(z) = f0` (the same numbers),
+/// without the fixed point its damping needs: for the residuals of an
+/// equilibrium corrector (`SystemFamily::statics`). `p` is validated as
+/// [`absolute`] does.
+pub fn absolute_statics(p: &NormalizedParams) -> Result<PolynomialSystem, ModelError> {
+    p.validate()?;
+    let (k_in, load) = absolute_statics_parts(p);
+    PolynomialSystem::statics(k_in, contact_cubic(p.stiffness, 2), load).map_err(polynomial_error)
+}
+
+/// The stiffness K_in and the load `-Q (fy, fa) ro` of (29).
+fn absolute_statics_parts(p: &NormalizedParams) -> (Mat<f64>, Vec<f64>) {
+    let f = [p.q * p.fy, p.q * p.fa()];
+    (
+        dense(&crate::stiffness::cutting(p)),
+        vec![-f[0] * p.ro, -f[1] * p.ro],
+    )
 }
 
 /// The 2-DOF system (32) in relative coordinates `u = z - z~` about the fixed point:
