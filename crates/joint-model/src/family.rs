@@ -252,3 +252,42 @@ impl TwoParameterFamily for JointFamily2 {
         self.line(second).system(first)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use continuation::arclength::Settings;
+    use continuation::equilibrium::{equilibrium_branch, EquilibriumSettings};
+
+    use super::*;
+
+    /// The equilibrium branch by the absolute family's cheap statics is the one
+    /// the whole system at every residual gives (a closure family, whose statics
+    /// are its whole system), bit for bit: points, eigenvalues and Hopf points.
+    #[test]
+    fn statics_give_the_whole_system_s_equilibrium_branch() {
+        let family = JointFamily {
+            base: NormalizedParams::reference(),
+            parameter: Parameter::Xc,
+            coordinates: Coordinates::Absolute,
+        };
+        let whole = |lambda: f64| family.system(lambda);
+        let settings = EquilibriumSettings {
+            arclength: Settings {
+                max_step: 0.02,
+                ..Settings::default()
+            },
+            lambda_min: -1.8,
+            lambda_max: -0.3,
+            max_points: 1000,
+            scale: family.base.ro,
+            lambda_tolerance: 1e-10,
+        };
+        let x0 = FixedPoint::solve(&family.params(-1.8)).unwrap().z;
+        let cheap = equilibrium_branch(&family, &x0, -1.8, true, &settings).unwrap();
+        let reference = equilibrium_branch(&whole, &x0, -1.8, true, &settings).unwrap();
+        assert_eq!(cheap.hopf.len(), 2);
+        assert!(cheap.points.len() > 50);
+        // `==` on f64 would let -0.0 pass for 0.0; compare the bits.
+        assert_eq!(format!("{cheap:?}"), format!("{reference:?}"));
+    }
+}

@@ -282,6 +282,31 @@ mod tests {
         assert!(three_dof(&p3).is_err());
     }
 
+    /// The equilibrium corrector's static system gives the whole system's
+    /// residual and tangent stiffness bit for bit, and has no dynamics.
+    #[test]
+    fn absolute_statics_are_the_absolute_system_s() {
+        for (xc, yc) in [(-1.8, 2.0), (-1.2, 1.4), (0.5, -2.0)] {
+            let p = reference().with_tool(xc, yc);
+            let (whole, statics) = (absolute(&p).unwrap(), absolute_statics(&p).unwrap());
+            assert!(statics.first_order().is_none());
+            let z = FixedPoint::solve(&p).unwrap().z;
+            for u in [z, [0.3 * p.ro, -0.7 * p.ro], [-1.1 * p.ro, 0.02 * p.ro]] {
+                let (mut a, mut b) = ([0.0; 2], [0.0; 2]);
+                whole.static_residual(&u, &mut a);
+                statics.static_residual(&u, &mut b);
+                assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits));
+                let (mut ka, mut kb) = ([0.0; 4], [0.0; 4]);
+                whole.tangent_stiffness(&u, &mut ka);
+                statics.tangent_stiffness(&u, &mut kb);
+                assert_eq!(ka.map(f64::to_bits), kb.map(f64::to_bits));
+            }
+        }
+        let mut bad = reference();
+        bad.m1 = -1.0;
+        assert!(absolute(&bad).is_err() && absolute_statics(&bad).is_err());
+    }
+
     #[test]
     fn relative_system_is_the_absolute_one_shifted() {
         // N_rel(u) + K u = N_abs(z~ + u) + K_in (z~ + u) - N_abs(z~) - K_in z~,
