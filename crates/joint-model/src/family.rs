@@ -190,13 +190,30 @@ impl SystemFamily for JointFamily {
         // The relative form is evaluated many times per branch point (Newton, the
         // parameter derivative); it takes the fixed point by Newton from the
         // approximation alone. Its uniqueness is checked where the equilibrium
-        // branch is computed (absolute form, `FixedPoint::solve` at every point).
+        // branch is computed (absolute form, `FixedPoint::solve` at every
+        // evaluated point).
         let sys = match self.coordinates {
             Coordinates::Absolute => motion::absolute(&p),
             Coordinates::Relative => FixedPoint::newton_from_approximation(&p)
                 .map_err(ModelError::from)
                 .and_then(|fp| Linearization::around(&p, fp))
                 .and_then(|lin| motion::relative_at(&p, &lin)),
+        };
+        sys.map_err(|e| FamilyError {
+            lambda,
+            message: e.to_string(),
+        })
+    }
+
+    /// The absolute system's statics need no fixed point (its damping does):
+    /// [`motion::absolute_statics`], the parameters validated as the whole
+    /// system's are. The fixed point, its uniqueness and the damping are checked
+    /// when the point is evaluated. The relative system's statics are the whole.
+    fn statics(&self, lambda: f64) -> Result<PolynomialSystem, FamilyError> {
+        let p = self.params(lambda);
+        let sys = match self.coordinates {
+            Coordinates::Absolute => motion::absolute_statics(&p),
+            Coordinates::Relative => return self.system(lambda),
         };
         sys.map_err(|e| FamilyError {
             lambda,
@@ -233,5 +250,44 @@ impl JointFamily2 {
 impl TwoParameterFamily for JointFamily2 {
     fn system(&self, first: f64, second: f64) -> Result<PolynomialSystem, FamilyError> {
         self.line(second).system(first)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use continuation::arclength::Settings;
+    use continuation::equilibrium::{equilibrium_branch, EquilibriumSettings};
+
+    use super::*;
+
+    /// The equilibrium branch by the absolute family's cheap statics is the one
+    /// the whole system at every residual gives (a closure family, whose statics
+    /// are its whole system), bit for bit: points, eigenvalues and Hopf points.
+    #[test]
+    fn statics_give_the_whole_system_s_equilibrium_branch() {
+        let family = JointFamily {
+            base: NormalizedParams::reference(),
+            parameter: Parameter::Xc,
+            coordinates: Coordinates::Absolute,
+        };
+        let whole = |lambda: f64| family.system(lambda);
+        let settings = EquilibriumSettings {
+            arclength: Settings {
+                max_step: 0.02,
+                ..Settings::default()
+            },
+            lambda_min: -1.8,
+            lambda_max: -0.3,
+            max_points: 1000,
+            scale: family.base.ro,
+            lambda_tolerance: 1e-10,
+        };
+        let x0 = FixedPoint::solve(&family.params(-1.8)).unwrap().z;
+        let cheap = equilibrium_branch(&family, &x0, -1.8, true, &settings).unwrap();
+        let reference = equilibrium_branch(&whole, &x0, -1.8, true, &settings).unwrap();
+        assert_eq!(cheap.hopf.len(), 2);
+        assert!(cheap.points.len() > 50);
+        // `==` on f64 would let -0.0 pass for 0.0; compare the bits.
+        assert_eq!(format!("{cheap:?}"), format!("{reference:?}"));
     }
 }

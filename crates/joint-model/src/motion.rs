@@ -59,18 +59,37 @@ fn contact_cubic(s: f64, dofs: usize) -> Vec<Monomial> {
 /// forcing `-Q (fy, fa) eps cos(Omega t)`. The damping is that of the fixed point.
 pub fn absolute(p: &NormalizedParams) -> Result<PolynomialSystem, ModelError> {
     let lin = Linearization::at(p)?;
-    let k_in = crate::stiffness::cutting(p);
+    let (k_in, load) = absolute_statics_parts(p);
     let f = [p.q * p.fy, p.q * p.fa()];
     PolynomialSystem::new(
         dense(&lin.mass),
         dense(&lin.damping),
-        dense(&k_in),
+        k_in,
         contact_cubic(p.stiffness, 2),
-        vec![-f[0] * p.ro, -f[1] * p.ro],
+        load,
         vec![-f[0] * p.eps, -f[1] * p.eps],
         p.omega,
     )
     .map_err(polynomial_error)
+}
+
+/// The static system of [`absolute`], `K_in z + N(z) = f0` (the same numbers),
+/// without the fixed point its damping needs: for the residuals of an
+/// equilibrium corrector (`SystemFamily::statics`). `p` is validated as
+/// [`absolute`] does.
+pub fn absolute_statics(p: &NormalizedParams) -> Result<PolynomialSystem, ModelError> {
+    p.validate()?;
+    let (k_in, load) = absolute_statics_parts(p);
+    PolynomialSystem::statics(k_in, contact_cubic(p.stiffness, 2), load).map_err(polynomial_error)
+}
+
+/// The stiffness K_in and the load `-Q (fy, fa) ro` of (29).
+fn absolute_statics_parts(p: &NormalizedParams) -> (Mat<f64>, Vec<f64>) {
+    let f = [p.q * p.fy, p.q * p.fa()];
+    (
+        dense(&crate::stiffness::cutting(p)),
+        vec![-f[0] * p.ro, -f[1] * p.ro],
+    )
 }
 
 /// The 2-DOF system (32) in relative coordinates `u = z - z~` about the fixed point:
@@ -261,6 +280,31 @@ mod tests {
         assert!(r.iter().all(|v| v.abs() < 1e-12 * scale), "{r:?}");
         p3.cs = 0.0;
         assert!(three_dof(&p3).is_err());
+    }
+
+    /// The equilibrium corrector's static system gives the whole system's
+    /// residual and tangent stiffness bit for bit, and has no dynamics.
+    #[test]
+    fn absolute_statics_are_the_absolute_system_s() {
+        for (xc, yc) in [(-1.8, 2.0), (-1.2, 1.4), (0.5, -2.0)] {
+            let p = reference().with_tool(xc, yc);
+            let (whole, statics) = (absolute(&p).unwrap(), absolute_statics(&p).unwrap());
+            assert!(statics.first_order().is_none());
+            let z = FixedPoint::solve(&p).unwrap().z;
+            for u in [z, [0.3 * p.ro, -0.7 * p.ro], [-1.1 * p.ro, 0.02 * p.ro]] {
+                let (mut a, mut b) = ([0.0; 2], [0.0; 2]);
+                whole.static_residual(&u, &mut a);
+                statics.static_residual(&u, &mut b);
+                assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits));
+                let (mut ka, mut kb) = ([0.0; 4], [0.0; 4]);
+                whole.tangent_stiffness(&u, &mut ka);
+                statics.tangent_stiffness(&u, &mut kb);
+                assert_eq!(ka.map(f64::to_bits), kb.map(f64::to_bits));
+            }
+        }
+        let mut bad = reference();
+        bad.m1 = -1.0;
+        assert!(absolute(&bad).is_err() && absolute_statics(&bad).is_err());
     }
 
     #[test]
