@@ -6,15 +6,25 @@
 //! `(J + s (C + 2 M D) + s^2 M) p = 0`, where `J` is the HB Jacobian (the operator
 //! `p -> M p'' + C p' + K_t(t) p` in Fourier coefficients) and `D` differentiates a
 //! Fourier series. Of its `2 N (2n+1)` exponents only `2 N` are physical (the others
-//! are copies shifted by `i k w`); they are chosen by the symmetry criterion of
-//! Lazarus and Thomas (2010): the eigenvectors whose spectrum in the complex
-//! exponential basis is centred on harmonic 0.
+//! are copies shifted by `i k w`). Each physical exponent has exactly one copy in
+//! the fundamental strip `-w/2 < Im s <= w/2`, and the copies nearest the strip
+//! are the ones the truncation resolves best, so the `2 N` exponents of the strip
+//! are taken (the imaginary-part criterion of Lazarus and Thomas, 2010). Only the
+//! eigenvalues are computed: no eigenvector and no eigenvector weight is needed.
+//! The strip is shifted up by a small fraction of `w`, so that the two copies
+//! `a +- i w/2` of a real negative multiplier (whose imaginary parts tie in
+//! modulus) give one exponent, not two.
 
 use faer::c64 as Complex64;
 use faer::{Mat, MatRef};
 
 use crate::hb::Layout;
 use crate::polynomial::PolynomialSystem;
+
+/// How far the fundamental strip is shifted up, as a fraction of `w`: more than
+/// the truncation's error in the imaginary part of a real negative multiplier's
+/// exponent, less than the distance of a complex pair near `-1` from it.
+const STRIP_SHIFT: f64 = 1e-6;
 
 /// Why Hill's eigenproblem could not be solved.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -67,47 +77,14 @@ pub fn hill_multipliers(
             }
         }
     }
-    let evd = a.eigen().map_err(|_| HillError::Eigen)?;
-    let (s, u) = (evd.S(), evd.U());
-    let mut scored: Vec<(f64, Complex64)> = (0..2 * m)
-        .map(|k| {
-            let centre = centroid(layout, |r| {
-                let z = u[(r, k)];
-                Complex64::new(z.re, z.im)
-            });
-            let z = s[k];
-            (centre.abs(), Complex64::new(z.re, z.im))
-        })
-        .collect();
-    scored.sort_by(|x, y| {
-        x.0.total_cmp(&y.0)
-            .then(x.1.im.abs().total_cmp(&y.1.im.abs()))
-    });
+    let mut exponents = a.eigenvalues().map_err(|_| HillError::Eigen)?;
+    // By distance from the centre of the strip (-w/2 + delta, w/2 + delta].
+    let shift = STRIP_SHIFT * omega;
+    exponents.sort_by(|x, y| (x.im - shift).abs().total_cmp(&(y.im - shift).abs()));
     let period = 2.0 * std::f64::consts::PI / omega;
-    Ok(scored
+    Ok(exponents
         .into_iter()
         .take(2 * n)
-        .map(|(_, s)| (s * period).exp())
+        .map(|s| (s * period).exp())
         .collect())
-}
-
-/// The mean harmonic index of an eigenvector in the exponential basis
-/// `c_k = (a_k - i b_k)/2`, `c_-k = (a_k + i b_k)/2`, weighted by `|c_k|^2`.
-fn centroid(layout: Layout, v: impl Fn(usize) -> Complex64) -> f64 {
-    let b = layout.block();
-    let (mut weight, mut moment) = (0.0, 0.0);
-    for i in 0..layout.dofs {
-        let d = v(i * b);
-        weight += d.norm_sqr();
-        for k in 1..=layout.harmonics {
-            let (a, bb) = (v(i * b + 2 * k - 1), v(i * b + 2 * k));
-            let i_b = Complex64::new(-bb.im, bb.re);
-            let plus = (a - i_b) * 0.5;
-            let minus = (a + i_b) * 0.5;
-            let (wp, wm) = (plus.norm_sqr(), minus.norm_sqr());
-            weight += wp + wm;
-            moment += k as f64 * (wp - wm);
-        }
-    }
-    moment / weight
 }
