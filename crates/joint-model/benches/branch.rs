@@ -1,13 +1,15 @@
 //! The traveling joint's xc study with the reference parameters (docs/model.md
 //! section 7): the equilibrium branch with its two Hopf points, and the whole
 //! cycle branch from the first Hopf point back to the second, n = 5, with Floquet
-//! multipliers at every point by monodromy, by Hill's method and by the
-//! Koopman-Hill projection. Target for a cycle branch: under 50 ms on one core.
+//! multipliers at every point by monodromy (adaptive DOPRI5 and fixed-step
+//! Gauss–Legendre collocation), by Hill's method and by the Koopman-Hill
+//! projection. Target for a cycle branch: under 50 ms on one core.
 
 use std::hint::black_box;
 
 use continuation::arclength::Settings;
 use continuation::equilibrium::{equilibrium_branch, EquilibriumSettings, HopfPoint};
+use continuation::integrate::GaussLegendre;
 use continuation::periodic::{branch_from_hopf, FloquetMethod, PeriodicSettings, PhaseCondition};
 use criterion::{criterion_group, criterion_main, Criterion};
 use joint_model::family::{Coordinates, JointFamily, Parameter};
@@ -79,6 +81,10 @@ fn branches(c: &mut Criterion) {
     };
     for (name, floquet) in [
         ("monodromy", FloquetMethod::default()),
+        (
+            "collocation",
+            FloquetMethod::Collocation(GaussLegendre::default()),
+        ),
         ("hill", FloquetMethod::Hill),
         ("koopman_hill", FloquetMethod::koopman_hill(5)),
     ] {

@@ -1,13 +1,14 @@
-//! The Koopman-Hill projection on the traveling joint's cycle branch (reference
-//! parameters, xc at yc = 2, n = 5) against the monodromy matrix from time
-//! integration: the multipliers at every point, the accuracy norm, the stability
-//! verdicts, and the located folds and tori of the branch followed with each.
+//! The Koopman-Hill projection and the fixed-step (Gauss–Legendre) monodromy on
+//! the traveling joint's cycle branch (reference parameters, xc at yc = 2, n = 5)
+//! against the monodromy matrix from adaptive time integration: the multipliers
+//! at every point, the accuracy norm, the stability verdicts, and the located
+//! folds and tori of the branch followed with each.
 
 use std::sync::OnceLock;
 
 use continuation::arclength::Settings;
 use continuation::equilibrium::{equilibrium_branch, EquilibriumSettings, HopfPoint};
-use continuation::integrate::Dopri5;
+use continuation::integrate::{Dopri5, GaussLegendre};
 use continuation::periodic::{
     branch_from_hopf, solve_cycle, CyclePoint, FloquetMethod, PeriodicBranch, PeriodicSettings,
     PhaseCondition, SpecialKind,
@@ -157,21 +158,50 @@ fn multipliers_converge_to_the_monodromy_ones_with_the_hill_harmonics() {
 }
 
 #[test]
-fn the_branch_has_the_monodromy_verdicts_accuracy_folds_and_tori() {
+fn collocated_multipliers_meet_the_tight_integration_at_every_point() {
+    let collocation = FloquetMethod::Collocation(GaussLegendre::default());
+    let (mut worst, mut default) = (0.0_f64, 0.0_f64);
+    for p in &monodromy_branch().points {
+        let reference = resolve(p, tight());
+        worst = worst.max(distance(&resolve(p, collocation), &reference));
+        default = default.max(distance(p, &reference));
+    }
+    eprintln!("joint, n = 5: collocation {worst:.2e}, adaptive rtol 1e-8 {default:.2e}");
+    assert!(worst < 1e-8, "collocation {worst:e}");
+    assert!(
+        worst < default,
+        "collocation {worst:e} vs adaptive {default:e}"
+    );
+}
+
+#[test]
+fn the_koopman_hill_branch_has_the_monodromy_verdicts_accuracy_folds_and_tori() {
+    same_branch(&branch(FloquetMethod::koopman_hill(5)));
+}
+
+#[test]
+fn the_collocated_branch_has_the_monodromy_verdicts_accuracy_folds_and_tori() {
+    same_branch(&branch(
+        FloquetMethod::Collocation(GaussLegendre::default()),
+    ));
+}
+
+/// `other` has the monodromy branch's points, verdicts, multipliers and accuracy
+/// norm (1e-7), and its special points (folds to 1e-9, the others to 1e-7).
+fn same_branch(other: &PeriodicBranch) {
     let monodromy = monodromy_branch();
-    let koopman = branch(FloquetMethod::koopman_hill(5));
-    assert_eq!(monodromy.points.len(), koopman.points.len());
+    assert_eq!(monodromy.points.len(), other.points.len());
     let (mut stable, mut unstable) = (0, 0);
-    for (m, k) in monodromy.points.iter().zip(&koopman.points) {
-        assert_eq!(m.lambda, k.lambda);
-        assert_eq!(m.stable, k.stable, "xc {}", m.lambda);
+    for (m, o) in monodromy.points.iter().zip(&other.points) {
+        assert_eq!(m.lambda, o.lambda);
+        assert_eq!(m.stable, o.stable, "xc {}", m.lambda);
         // Both within about 1e-8 of the exact multipliers of the HB orbit's
         // linearization; the accuracy norm is the same quantity from both.
-        let d = distance(m, k);
+        let d = distance(m, o);
         assert!(d < 1e-7, "xc {}: {d:e}", m.lambda);
-        let (am, ak) = (m.multipliers.accuracy(), k.multipliers.accuracy());
-        assert!((am.unwrap() - ak.unwrap()).abs() < 1e-7, "xc {}", m.lambda);
-        if k.stable {
+        let (am, ao) = (m.multipliers.accuracy(), o.multipliers.accuracy());
+        assert!((am.unwrap() - ao.unwrap()).abs() < 1e-7, "xc {}", m.lambda);
+        if o.stable {
             stable += 1;
         } else {
             unstable += 1;
@@ -182,20 +212,20 @@ fn the_branch_has_the_monodromy_verdicts_accuracy_folds_and_tori() {
         "{stable} stable, {unstable} unstable"
     );
     let kinds = |b: &PeriodicBranch| b.special.iter().map(|s| s.kind).collect::<Vec<_>>();
-    assert_eq!(kinds(monodromy), kinds(&koopman));
-    eprintln!("special points: {:?}", kinds(&koopman));
-    for (m, k) in monodromy.special.iter().zip(&koopman.special) {
+    assert_eq!(kinds(monodromy), kinds(other));
+    eprintln!("special points: {:?}", kinds(other));
+    for (m, o) in monodromy.special.iter().zip(&other.special) {
         let tolerance = if m.kind == SpecialKind::Fold {
             1e-9
         } else {
             1e-7
         };
         assert!(
-            (m.lambda - k.lambda).abs() < tolerance,
+            (m.lambda - o.lambda).abs() < tolerance,
             "{:?}: {} vs {}",
             m.kind,
             m.lambda,
-            k.lambda
+            o.lambda
         );
     }
 }

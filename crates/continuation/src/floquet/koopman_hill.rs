@@ -77,16 +77,18 @@ pub enum KoopmanHillError {
 /// The `2 N` Floquet multipliers of the HB solution `q` (scaled coefficients of
 /// `hb`) at fundamental frequency `omega`, from the Hill matrix with
 /// `hill_harmonics` harmonics (at least those of `hb`), over at least `steps`
-/// sub-periods.
-pub fn koopman_hill_multipliers(
+/// sub-periods. The widened discretization is kept in `wide` between calls
+/// (built on the first, rebuilt only if its layout changes), as along a branch.
+pub(crate) fn koopman_hill_multipliers(
     sys: &PolynomialSystem,
     hb: &HarmonicBalance,
     q: &[f64],
     omega: f64,
     hill_harmonics: usize,
     steps: usize,
+    wide: &mut Option<HarmonicBalance>,
 ) -> Result<Vec<c64>, KoopmanHillError> {
-    let monodromy = koopman_hill_monodromy(sys, hb, q, omega, hill_harmonics, steps)?;
+    let monodromy = koopman_hill_monodromy(sys, hb, q, omega, hill_harmonics, steps, wide)?;
     monodromy.eigenvalues().map_err(|_| KoopmanHillError::Eigen)
 }
 
@@ -100,14 +102,25 @@ fn koopman_hill_monodromy(
     omega: f64,
     hill_harmonics: usize,
     steps: usize,
+    wide: &mut Option<HarmonicBalance>,
 ) -> Result<Mat<f64>, KoopmanHillError> {
     let from = hb.layout();
     let layout = Layout {
         harmonics: hill_harmonics.max(from.harmonics),
         ..from
     };
-    let mut wide = HarmonicBalance::new(layout.dofs, layout.harmonics, sys.degree(), hb.scale())
-        .with_forcing_harmonic(hb.forcing_harmonic());
+    let fits = |w: &HarmonicBalance| {
+        w.layout() == layout
+            && w.scale() == hb.scale()
+            && w.forcing_harmonic() == hb.forcing_harmonic()
+    };
+    if !wide.as_ref().is_some_and(fits) {
+        *wide = Some(
+            HarmonicBalance::new(layout.dofs, layout.harmonics, sys.degree(), hb.scale())
+                .with_forcing_harmonic(hb.forcing_harmonic()),
+        );
+    }
+    let wide = wide.as_mut().expect("set above");
     let q = repad(q, from, layout)?;
     let m = layout.len();
     let (mut r, mut jq, mut jw) = (vec![0.0; m], Mat::<f64>::zeros(m, m), vec![0.0; m]);

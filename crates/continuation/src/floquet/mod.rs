@@ -6,10 +6,13 @@
 mod expm;
 mod hill;
 mod koopman_hill;
+mod memo;
 mod multipliers;
 mod orbit;
 
 pub use hill::{hill_multipliers, HillError};
-pub use koopman_hill::{koopman_hill_multipliers, KoopmanHillError};
+pub(crate) use koopman_hill::koopman_hill_multipliers;
+pub use koopman_hill::KoopmanHillError;
+pub(crate) use memo::FloquetMemo;
 pub use multipliers::{Crossing, Multipliers, Signature};
-pub use orbit::orbit_multipliers;
+pub use orbit::{collocated_multipliers, orbit_multipliers};

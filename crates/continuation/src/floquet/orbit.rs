@@ -22,7 +22,7 @@ use faer::{c64, Mat};
 
 use crate::arclength::ProblemError;
 use crate::hb::HarmonicBalance;
-use crate::integrate::{Dopri5, Dopri5Work, IntegrateError};
+use crate::integrate::{Dopri5, Dopri5Work, GaussLegendre, IntegrateError, LinearSecondOrder};
 use crate::polynomial::PolynomialSystem;
 use crate::vector_field::VectorField;
 
@@ -144,6 +144,42 @@ impl VectorField for AlongOrbit {
             n => self.eval_dofs(n, t, phi, dphi),
         }
     }
+}
+
+impl LinearSecondOrder for AlongOrbit {
+    fn dofs(&self) -> usize {
+        self.dofs
+    }
+
+    fn damping(&self) -> &[f64] {
+        &self.minv_c
+    }
+
+    fn stiffness(&self, t: f64, out: &mut [f64]) {
+        self.stiffness_at(self.dofs * self.dofs, t, out);
+    }
+}
+
+/// The Floquet multipliers of the HB solution `q` (scaled coefficients of `hb`)
+/// with fundamental frequency `omega`, over its period `2 pi / omega`, by the
+/// fixed-step Gauss–Legendre collocation `solver` of the variational equation
+/// (same field as [`orbit_multipliers`]). `steps` is the step count to start
+/// from, and on return the one to start the next point from (0 lets the
+/// integrator choose).
+pub fn collocated_multipliers(
+    sys: &PolynomialSystem,
+    hb: &HarmonicBalance,
+    q: &[f64],
+    omega: f64,
+    solver: GaussLegendre,
+    steps: &mut usize,
+) -> Result<Vec<c64>, ProblemError> {
+    let along = AlongOrbit::new(sys, hb, q, omega)?;
+    let transition = solver.transition(&along, 0.0, 2.0 * PI / omega, *steps)?;
+    *steps = transition.next_steps;
+    let n = 2 * sys.dofs();
+    let matrix = Mat::from_fn(n, n, |i, j| transition.matrix[i * n + j]);
+    matrix.eigenvalues().map_err(|_| ProblemError::Eigen)
 }
 
 /// The Floquet multipliers of the HB solution `q` (scaled coefficients of `hb`)

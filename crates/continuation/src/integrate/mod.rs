@@ -6,13 +6,19 @@
 //! harmonic-balance orbit ([`crate::floquet::orbit_multipliers`]), forced motions
 //! and their Lyapunov tangent vectors ([`crate::forced`]).
 //!
+//! [`GaussLegendre`], fixed-step collocation of order 6 with the step count
+//! chosen by step doubling, integrates the same monodromy matrix more cheaply:
+//! the variational equation is linear and second order, which it exploits.
+//!
 //! The work buffers ([`Dopri5Work`]) are allocated by the caller once, so that
 //! integration loops never allocate.
 
 mod dopri5;
 mod error;
+mod gauss;
 #[cfg(test)]
 mod test_fields;
 
 pub use dopri5::{Dopri5, Dopri5Work, Stats};
 pub use error::IntegrateError;
+pub use gauss::{GaussLegendre, LinearSecondOrder, Transition};

@@ -11,9 +11,12 @@ use crate::arclength::{Point, ProblemError, Settings, TrackError};
 use crate::driver::{self, BranchEnd, Limits, Observer, Start};
 use crate::equilibrium::HopfPoint;
 use crate::family::SystemFamily;
-use crate::floquet::{hill_multipliers, koopman_hill_multipliers, orbit_multipliers, Multipliers};
+use crate::floquet::{
+    collocated_multipliers, hill_multipliers, koopman_hill_multipliers, orbit_multipliers,
+    Multipliers,
+};
 use crate::hb::{HarmonicBalance, Part};
-use crate::integrate::Dopri5;
+use crate::integrate::{Dopri5, GaussLegendre};
 
 /// How Floquet multipliers are computed at each point.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -21,6 +24,9 @@ pub enum FloquetMethod {
     /// Eigenvalues of the monodromy matrix from the variational equations along
     /// the HB orbit, integrated by this solver.
     Monodromy(Dopri5),
+    /// The same monodromy matrix by fixed-step Gauss–Legendre collocation, the
+    /// step count chosen by step doubling and carried from point to point.
+    Collocation(GaussLegendre),
     /// Hill's method on the HB Jacobian (no integration).
     Hill,
     /// The Koopman-Hill projection: the monodromy matrix from the exponential of
@@ -176,6 +182,10 @@ pub(crate) fn evaluate<F: SystemFamily + ?Sized>(
         FloquetMethod::Monodromy(integrator) => {
             orbit_multipliers(&sys, problem.hb(), q, omega, integrator)?
         }
+        FloquetMethod::Collocation(integrator) => {
+            let (hb, memo) = problem.hb_and_floquet();
+            collocated_multipliers(&sys, hb, q, omega, integrator, &mut memo.steps)?
+        }
         FloquetMethod::Hill => {
             let mut r = vec![0.0; m];
             let mut jq = Mat::<f64>::zeros(m, m);
@@ -188,14 +198,18 @@ pub(crate) fn evaluate<F: SystemFamily + ?Sized>(
         FloquetMethod::KoopmanHill {
             extra_harmonics,
             steps,
-        } => koopman_hill_multipliers(
-            &sys,
-            problem.hb(),
-            q,
-            omega,
-            layout.harmonics + extra_harmonics,
-            steps,
-        )?,
+        } => {
+            let (hb, memo) = problem.hb_and_floquet();
+            koopman_hill_multipliers(
+                &sys,
+                hb,
+                q,
+                omega,
+                layout.harmonics + extra_harmonics,
+                steps,
+                &mut memo.wide,
+            )?
+        }
     };
     let multipliers = match problem.frequency() {
         Frequency::Free(_) => {

@@ -6,6 +6,7 @@ use faer::MatMut;
 
 use crate::arclength::{parameter_derivative, Problem, ProblemError};
 use crate::family::SystemFamily;
+use crate::floquet::FloquetMemo;
 use crate::hb::{HarmonicBalance, Part};
 use crate::last_system::LastSystem;
 use crate::polynomial::PolynomialSystem;
@@ -42,6 +43,8 @@ pub struct PeriodicProblem<'a, F: SystemFamily + ?Sized> {
     aux: Vec<f64>,
     phase_gradient: Vec<f64>,
     last: LastSystem,
+    /// What the last point's Floquet analysis leaves for the next.
+    floquet: FloquetMemo,
 }
 
 impl<'a, F: SystemFamily + ?Sized> PeriodicProblem<'a, F> {
@@ -56,6 +59,7 @@ impl<'a, F: SystemFamily + ?Sized> PeriodicProblem<'a, F> {
             aux: vec![0.0; m + 1],
             phase_gradient: vec![0.0; m],
             last: LastSystem::default(),
+            floquet: FloquetMemo::default(),
         }
     }
 
@@ -67,6 +71,11 @@ impl<'a, F: SystemFamily + ?Sized> PeriodicProblem<'a, F> {
     /// The discretization, for evaluations outside the corrector.
     pub fn hb_mut(&mut self) -> &mut HarmonicBalance {
         &mut self.hb
+    }
+
+    /// The discretization with the Floquet analysis' memory along the branch.
+    pub(crate) fn hb_and_floquet(&mut self) -> (&HarmonicBalance, &mut FloquetMemo) {
+        (&self.hb, &mut self.floquet)
     }
 
     /// The family being followed.

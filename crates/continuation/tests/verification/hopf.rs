@@ -5,6 +5,7 @@
 
 use continuation::arclength::Settings;
 use continuation::equilibrium::{equilibrium_branch, BranchEnd, EquilibriumSettings, HopfPoint};
+use continuation::integrate::GaussLegendre;
 use continuation::periodic::{
     branch_from_hopf, solve_cycle, FloquetMethod, PeriodicBranch, PhaseCondition,
 };
@@ -95,12 +96,17 @@ fn monodromy_and_hill_multipliers_are_the_exact_ones() {
         guess[1] = 0.9 * r; // a_11
         guess[11 + 2] = 1.1 * r; // b_21
         guess[11 + 3] = 0.01; // a_22
-        for floquet in [FloquetMethod::default(), FloquetMethod::Hill] {
+        let collocation = FloquetMethod::Collocation(GaussLegendre::default());
+        for floquet in [FloquetMethod::default(), FloquetMethod::Hill, collocation] {
             let s = continuation::periodic::PeriodicSettings { floquet, ..ps };
             let p = solve_cycle(&family, kappa, &guess, 1.05 * omega, &s).unwrap();
             assert!((p.radii[0] - r).abs() < 1e-10 && (p.omega - omega).abs() < 1e-10);
             let d = multiplier_distance(&p.multipliers.values, &exact);
             assert!(d < 1e-7, "gamma {gamma} {floquet:?}: {d:e}");
+            // The collocation's error is controlled to 1e-10 of the matrix.
+            if floquet == collocation {
+                assert!(d < 1e-9, "gamma {gamma} collocation: {d:e}");
+            }
             assert_eq!(p.stable, gamma > 0.0);
         }
     }
