@@ -241,7 +241,7 @@ fn continuation() -> BoxedStrategy<Lines> {
         key(
             t,
             "floquet",
-            choice(&["monodromy", "hill", "koopman_hill"]),
+            choice(&["monodromy", "hill", "koopman_hill", "gauss_legendre"]),
             0.4,
         ),
         key(t, "phase", choice(&["b11", "integral"]), 0.3),

@@ -77,6 +77,9 @@ pub enum FloquetChoice {
     Hill,
     /// The Koopman-Hill projection of the Hill matrix's exponential.
     KoopmanHill,
+    /// Monodromy matrix by fixed-step Gauss-Legendre collocation (order 6) with
+    /// step doubling: tighter than DOPRI5's default, and slower.
+    GaussLegendre,
 }
 
 /// The phase condition of the autonomous cycles.

@@ -14,8 +14,7 @@ use continuation::equilibrium::BranchEnd;
 use continuation::family::{FamilyError, SystemFamily};
 use continuation::forced::MotionKind;
 use continuation::periodic::{
-    observed_branch_from_point, solve_cycle, FloquetMethod, PeriodicBranch, PeriodicSettings,
-    PhaseCondition,
+    observed_branch_from_point, solve_cycle, PeriodicBranch, PeriodicSettings, PhaseCondition,
 };
 use continuation::polynomial::PolynomialSystem;
 use joint_model::family::{Coordinates, JointFamily, Parameter};
@@ -27,7 +26,6 @@ use super::forced_start::{initial_state, InitialState};
 use super::listener::{self, Listener, Prefixed};
 use super::{settings, Failure};
 use crate::job::forced::{Branch, Forced};
-use crate::job::resolved::FloquetChoice;
 
 /// One forced response curve, followed one way from its start.
 #[derive(Debug, Clone, PartialEq)]
@@ -70,11 +68,7 @@ fn periodic_settings(b: &Branch, ro: f64, unit: f64) -> PeriodicSettings {
         scale: ro,
         // A forced response has no free phase.
         phase: PhaseCondition::FirstSine,
-        floquet: match b.floquet {
-            FloquetChoice::Monodromy => FloquetMethod::default(),
-            FloquetChoice::Hill => FloquetMethod::Hill,
-            FloquetChoice::KoopmanHill => FloquetMethod::koopman_hill(b.harmonics),
-        },
+        floquet: settings::floquet(b.floquet, b.harmonics),
         arclength: settings::arclength(&b.steps),
         lambda_min: b.range[0] / unit,
         lambda_max: b.range[1] / unit,

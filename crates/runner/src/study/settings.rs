@@ -3,6 +3,7 @@
 
 use continuation::arclength::Settings;
 use continuation::equilibrium::EquilibriumSettings;
+use continuation::integrate::GaussLegendre;
 use continuation::periodic::{FloquetMethod, PeriodicSettings, PhaseCondition};
 use joint_model::study::line::LineSettings;
 use joint_model::study::search::CycleSearch;
@@ -34,6 +35,17 @@ pub fn equilibrium(c: &Continuation, ro: f64) -> EquilibriumSettings {
     }
 }
 
+/// The Floquet method of a job's `floquet` choice for cycles of `harmonics` harmonics.
+pub fn floquet(choice: FloquetChoice, harmonics: usize) -> FloquetMethod {
+    match choice {
+        // The continuation crate's default: DOPRI5 at rtol 1e-8, atol 1e-10.
+        FloquetChoice::Monodromy => FloquetMethod::default(),
+        FloquetChoice::Hill => FloquetMethod::Hill,
+        FloquetChoice::KoopmanHill => FloquetMethod::koopman_hill(harmonics),
+        FloquetChoice::GaussLegendre => FloquetMethod::Collocation(GaussLegendre::default()),
+    }
+}
+
 /// A periodic branch with `harmonics` harmonics over the continuation range;
 /// amplitudes scaled by `ro`.
 pub fn periodic(c: &Continuation, ro: f64, harmonics: usize) -> PeriodicSettings {
@@ -44,12 +56,7 @@ pub fn periodic(c: &Continuation, ro: f64, harmonics: usize) -> PeriodicSettings
             PhaseChoice::B11 => PhaseCondition::FirstSine,
             PhaseChoice::Integral => PhaseCondition::Integral,
         },
-        floquet: match c.floquet {
-            // The continuation crate's default: DOPRI5 at rtol 1e-10, atol 1e-12.
-            FloquetChoice::Monodromy => FloquetMethod::default(),
-            FloquetChoice::Hill => FloquetMethod::Hill,
-            FloquetChoice::KoopmanHill => FloquetMethod::koopman_hill(harmonics),
-        },
+        floquet: floquet(c.floquet, harmonics),
         arclength: arclength(&c.periodic),
         lambda_min: c.range[0],
         lambda_max: c.range[1],
