@@ -7,78 +7,34 @@
 
 use std::hint::black_box;
 
-use continuation::arclength::Settings;
-use continuation::equilibrium::{equilibrium_branch, EquilibriumSettings, HopfPoint};
+use continuation::equilibrium::equilibrium_branch;
 use continuation::integrate::GaussLegendre;
-use continuation::periodic::{branch_from_hopf, FloquetMethod, PeriodicSettings, PhaseCondition};
+use continuation::periodic::{branch_from_hopf, FloquetMethod};
 use criterion::{criterion_group, criterion_main, Criterion};
-use joint_model::family::{Coordinates, JointFamily, Parameter};
-use joint_model::{FixedPoint, NormalizedParams};
+use joint_model::family::Coordinates;
+use joint_model::FixedPoint;
 
-fn families() -> (JointFamily, JointFamily) {
-    let absolute = JointFamily {
-        base: NormalizedParams::reference(),
-        parameter: Parameter::Xc,
-        coordinates: Coordinates::Absolute,
-    };
-    let relative = JointFamily {
-        coordinates: Coordinates::Relative,
-        ..absolute
-    };
-    (absolute, relative)
-}
-
-fn equilibrium_settings(ro: f64) -> EquilibriumSettings {
-    EquilibriumSettings {
-        arclength: Settings {
-            max_step: 0.02,
-            ..Settings::default()
-        },
-        lambda_min: -1.8,
-        lambda_max: -0.3,
-        max_points: 1000,
-        scale: ro,
-        lambda_tolerance: 1e-10,
-    }
-}
-
-fn cycle_settings(ro: f64, floquet: FloquetMethod) -> PeriodicSettings {
-    PeriodicSettings {
-        harmonics: 5,
-        scale: ro,
-        phase: PhaseCondition::FirstSine,
-        floquet,
-        arclength: Settings {
-            initial_step: 0.01,
-            max_step: 0.05,
-            ..Settings::default()
-        },
-        lambda_min: -1.9,
-        lambda_max: -0.2,
-        max_points: 2000,
-        start_amplitude: 0.01,
-        lambda_tolerance: 1e-8,
-    }
-}
+/// The reference study's family and settings, shared with the tests.
+#[path = "../tests/common/mod.rs"]
+mod common;
 
 fn branches(c: &mut Criterion) {
-    let (absolute, relative) = families();
-    let base = absolute.base;
-    let ro = base.ro;
-    let x0 = FixedPoint::solve(&base.with_tool(-1.8, 2.0))
+    let (absolute, relative) = (
+        common::family(Coordinates::Absolute),
+        common::family(Coordinates::Relative),
+    );
+    let start = common::XC_RANGE[0];
+    let x0 = FixedPoint::solve(&common::base().with_tool(start, common::YC))
         .expect("the reference fixed point")
         .z;
-    let es = equilibrium_settings(ro);
+    let es = common::equilibrium_settings(1e-10);
     let mut group = c.benchmark_group("traveling joint, xc at yc = 2");
     group.sample_size(10);
     group.bench_function("equilibrium branch with Hopf points", |b| {
-        b.iter(|| equilibrium_branch(&absolute, black_box(&x0), -1.8, true, &es))
+        b.iter(|| equilibrium_branch(&absolute, black_box(&x0), start, true, &es))
     });
-    let eq = equilibrium_branch(&absolute, &x0, -1.8, true, &es).expect("equilibrium branch");
-    let hopf = HopfPoint {
-        x: vec![0.0; 2],
-        ..eq.hopf[0].clone()
-    };
+    let eq = equilibrium_branch(&absolute, &x0, start, true, &es).expect("equilibrium branch");
+    let hopf = common::relative(&eq.hopf[0]);
     for (name, floquet) in [
         ("monodromy", FloquetMethod::default()),
         (
@@ -88,7 +44,7 @@ fn branches(c: &mut Criterion) {
         ("hill", FloquetMethod::Hill),
         ("koopman_hill", FloquetMethod::koopman_hill(5)),
     ] {
-        let settings = cycle_settings(ro, floquet);
+        let settings = common::periodic_settings(5, floquet);
         let br = branch_from_hopf(&relative, &hopf, &settings).expect("cycle branch");
         eprintln!(
             "cycle branch ({name}): {} points, {} special points, end {:?}",

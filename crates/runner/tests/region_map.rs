@@ -78,6 +78,8 @@ fn a_small_map_agrees_with_a_one_d_study_off_its_seeds() {
             "l1",
             "zero_hopf",
             "amplitude",
+            "cusp",
+            "angle",
             "tangent_x",
             "tangent_y",
             "harmonics",
