@@ -56,6 +56,9 @@ pub struct TaskRecord<'a> {
     /// What the search for cycles not born at a Hopf point looked for and found.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub search: Option<&'a crate::study::search::SearchReport>,
+    /// A region map's raster: its cells and the band between curves that set them.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub raster: Option<crate::kinds::region_map::RasterRecord>,
 }
 
 /// One branch of a task.
@@ -98,6 +101,7 @@ fn task(t: &TaskOutcome) -> TaskRecord<'_> {
         branches: record.branches,
         forced: record.forced,
         search: record.search,
+        raster: record.raster,
     }
 }
 

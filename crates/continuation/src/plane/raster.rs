@@ -8,10 +8,14 @@
 //! cell, and where two successive cells touch only at a corner the cell beside
 //! both is walled too, so that no fill leaks through a diagonal gap. A
 //! fold-of-cycles curve that ends on a Hopf curve is joined to the point where
-//! it ends there (the Bautin point it meets), closing the few cells between.
+//! it ends there (the Bautin point it meets), closing the few cells between,
+//! and a closed curve is closed. The cells are as fine as the narrowest band
+//! between curves asks ([`Resolution`]), so that no region is lost between
+//! them.
 
 use super::atlas::Atlas;
-use super::boundary::Codim2Kind;
+use super::resolution::Resolution;
+use super::walls::walls;
 use super::window::Window;
 
 /// The window's cells and the component of each.
@@ -30,9 +34,10 @@ pub struct Raster {
 }
 
 impl Raster {
-    /// The raster of `window` in `columns x rows` cells cut by the curves of
-    /// `atlas`.
-    pub fn new(window: Window, atlas: &Atlas, columns: usize, rows: usize) -> Self {
+    /// The raster of `window` in the cells of `resolution` cut by the walls of
+    /// `atlas` (its curves, see [`super::walls`]).
+    pub fn new(window: Window, atlas: &Atlas, resolution: &Resolution) -> Self {
+        let (columns, rows) = (resolution.columns.max(1), resolution.rows.max(1));
         let mut raster = Self {
             window,
             columns,
@@ -40,28 +45,9 @@ impl Raster {
             cells: vec![Some(usize::MAX); columns * rows],
             count: 0,
         };
-        for curve in &atlas.curves {
-            let path: Vec<[f64; 2]> = curve
-                .points
-                .iter()
-                .map(|p| window.unit(p.first, p.second))
-                .collect();
-            for w in path.windows(2) {
-                raster.wall(w[0], w[1]);
-            }
-        }
-        for c in atlas
-            .codim2
-            .iter()
-            .filter(|c| c.kind == Codim2Kind::FoldMeetsHopf)
-        {
-            let bautin = atlas
-                .codim2
-                .iter()
-                .find(|b| b.kind == Codim2Kind::Bautin && c.curves.get(1) == b.curves.first());
-            if let Some(b) = bautin {
-                let from = window.unit(c.point.first, c.point.second);
-                raster.wall(from, window.unit(b.point.first, b.point.second));
+        for wall in walls(window, atlas) {
+            for (p, q) in wall.segments() {
+                raster.wall(p, q);
             }
         }
         raster.fill();
@@ -142,6 +128,12 @@ impl Raster {
         self.cells[j * self.columns + i]
     }
 
+    /// The point `(first, second)` of the window at unit coordinates `u`.
+    pub fn point(&self, u: [f64; 2]) -> (f64, f64) {
+        let (a, b) = (self.window.first, self.window.second);
+        (a[0] + u[0] * (a[1] - a[0]), b[0] + u[1] * (b[1] - b[0]))
+    }
+
     /// The centre `(first, second)` of cell `(column, row)`.
     pub fn centre(&self, column: usize, row: usize) -> (f64, f64) {
         let (a, b) = (self.window.first, self.window.second);
@@ -202,7 +194,13 @@ mod tests {
             codim2: Vec::new(),
             failures: Vec::new(),
         };
-        let r = Raster::new(UNIT, &atlas, 97, 89);
+        let size = Resolution {
+            columns: 97,
+            rows: 89,
+            narrowest: None,
+            unresolved: None,
+        };
+        let r = Raster::new(UNIT, &atlas, &size);
         assert_eq!(r.count, 4);
         let above = r.component_at(0.1, 0.9).unwrap();
         let below = r.component_at(0.9, 0.05).unwrap();

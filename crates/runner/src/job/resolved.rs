@@ -324,7 +324,8 @@ impl Map {
 
 /// `[region_map]`, resolved: the plane `[first, second]`, its window, the
 /// number of seed lines, the check lines, the raster `[columns, rows]` of the
-/// regions, whether the seed lines search for cycles no Hopf point gives birth
+/// regions (at least: finer where a band between curves is narrower) and the
+/// cap on its cells, whether the seed lines search for cycles no Hopf point gives birth
 /// to (the search itself is the continuation's), and the steps of the curves.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct RegionMap {
@@ -334,6 +335,7 @@ pub struct RegionMap {
     pub seed_lines: usize,
     pub check_lines: Vec<f64>,
     pub raster: [usize; 2],
+    pub max_cells: usize,
     pub search: bool,
     pub steps: Steps,
 }
@@ -347,6 +349,8 @@ impl RegionMap {
     pub const SEED_LINES: usize = 5;
     /// A raster of 300 x 200 cells.
     pub const RASTER: [usize; 2] = [300, 200];
+    /// At most 4 million cells (64 MB of raster).
+    pub const MAX_CELLS: usize = 4_000_000;
 
     /// The steps of the curves: 0.01 up to 0.05, 3000 points each way.
     pub fn steps() -> Steps {

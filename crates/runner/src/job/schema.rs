@@ -148,7 +148,7 @@ pub struct MapFile {
 }
 
 /// `[region_map]`: the plane, its window, the seed and check lines, the raster
-/// of the regions, whether the seed lines search for cycles, and
+/// of the regions and its cap, whether the seed lines search for cycles, and
 /// `[region_map.steps]` of the curves.
 #[derive(Debug, Clone, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -161,6 +161,7 @@ pub struct RegionMapFile {
     pub seed_lines: Field<usize>,
     pub check_lines: Field<Vec<Spanned<f64>>>,
     pub raster: Field<Vec<Spanned<usize>>>,
+    pub max_cells: Field<usize>,
     pub search: Field<bool>,
     #[serde(default)]
     pub steps: StepsFile,

@@ -125,6 +125,7 @@ impl Outcome for BranchOutcome {
             branches: std::iter::once(eq).chain(cycles).collect(),
             forced: None,
             search: study.search.as_deref(),
+            raster: None,
         }
     }
 

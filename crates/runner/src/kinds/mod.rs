@@ -164,6 +164,8 @@ pub struct Record<'a> {
     pub forced: Option<crate::forced::ForcedRecord<'a>>,
     /// What the search for cycles not born at a Hopf point looked for and found.
     pub search: Option<&'a crate::study::search::SearchReport>,
+    /// A region map's raster: its cells and the band between curves that set them.
+    pub raster: Option<region_map::RasterRecord>,
 }
 
 /// A task that produced nothing usable (its first stage failed, or it panicked).

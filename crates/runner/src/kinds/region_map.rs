@@ -4,7 +4,10 @@
 //! are its own: `curves`, `codim2_points`, `crossings`, `region_lines`,
 //! `plane_regions`, their columns named after the plane's two parameters.
 
-use super::{Outcome, Section, Settings, Study};
+use continuation::plane::Channel;
+use serde::Serialize;
+
+use super::{Outcome, Record, Section, Settings, Study};
 use crate::figures::TaskFigures;
 use crate::job::resolve::Checker;
 use crate::job::resolved::{Job, Model, TableName};
@@ -109,18 +112,76 @@ impl Study for RegionMap {
     }
 }
 
+/// The raster of a map in its task's record (`manifest.json`): its cells, the
+/// narrowest band between curves that refined it beyond `raster`, and the
+/// narrowest one `max_cells` left unresolved (a region there may be lost).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RasterRecord {
+    pub columns: usize,
+    pub rows: usize,
+    pub narrowest: Option<BandRecord>,
+    pub unresolved: Option<BandRecord>,
+}
+
+/// A band between curves at its widest: its width in units of the window's
+/// sides and its middle in the plane.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BandRecord {
+    pub width: f64,
+    pub x: f64,
+    pub y: f64,
+}
+
+impl RasterRecord {
+    /// The record of `study`'s raster.
+    fn of(study: &RegionMapStudy) -> Self {
+        let r = &study.resolution;
+        let band = |c: &Channel| {
+            let (x, y) = study.raster.point(c.at);
+            BandRecord {
+                width: c.width,
+                x,
+                y,
+            }
+        };
+        Self {
+            columns: r.columns,
+            rows: r.rows,
+            narrowest: r.narrowest.as_ref().map(band),
+            unresolved: r.unresolved.as_ref().map(band),
+        }
+    }
+}
+
 impl Outcome for RegionMapStudy {
     fn failures(&self) -> Vec<&Failure> {
         self.failures.iter().collect()
     }
 
     fn summary(&self) -> String {
-        format!(
-            "{} curve(s), {} codim-2 point(s), {} region(s)",
+        let r = &self.resolution;
+        let mut summary = format!(
+            "{} curve(s), {} codim-2 point(s), {} region(s) in {} x {} cells",
             self.atlas.curves.len(),
             self.atlas.codim2.len(),
-            self.regions.len()
-        )
+            self.regions.len(),
+            r.columns,
+            r.rows
+        );
+        if let Some(band) = RasterRecord::of(self).unresolved {
+            summary.push_str(&format!(
+                "; warning: a band between curves {:.2e} of the window wide at ({:.5}, {:.5}) is narrower than region_map.max_cells resolves",
+                band.width, band.x, band.y
+            ));
+        }
+        summary
+    }
+
+    fn record(&self) -> Record<'_> {
+        Record {
+            raster: Some(RasterRecord::of(self)),
+            ..Record::default()
+        }
     }
 
     fn rows(&self, _: &Job, task: &Task, table: TableName) -> Vec<Vec<Cell>> {

@@ -3,11 +3,14 @@
 //! second given by `continuation::plane::Window::seed_lines`), every boundary
 //! curve through their Hopf points and cycle folds traced over the window
 //! (`continuation::plane`), and the named regions of the plane: the components
-//! of the window cut by the curves, each with the structure of the seed lines'
-//! 1-D regions that cross it.
+//! of the window cut by the curves, in cells as fine as the narrowest band
+//! between curves asks (`continuation::plane::Resolution`), each with the
+//! structure of the 1-D regions of the lines that cross it (the seed lines, the
+//! check lines, and one more line through each region none of them crosses).
 
 use continuation::plane::{
-    trace_boundaries, Atlas, AtlasSettings, Plane, Raster, SeedLine, TraceSettings, Window,
+    trace_boundaries, Atlas, AtlasSettings, Plane, Raster, Resolution, SeedLine, TraceSettings,
+    Window,
 };
 use joint_model::family::{Coordinates, JointFamily2, Parameter};
 use joint_model::{FixedPoint, NormalizedParams};
@@ -19,7 +22,7 @@ use super::{settings, Failure};
 use crate::job::resolved::{Continuation, RegionMap};
 use crate::regions::{self, Region, Structure};
 
-/// The 1-D study of one seed line.
+/// The 1-D study of one line (a seed, check or extra line).
 #[derive(Debug, Clone, PartialEq)]
 pub struct LineStudy {
     /// The value of the second parameter.
@@ -35,8 +38,8 @@ pub struct LineStudy {
 pub struct PlaneRegion {
     /// 1-based id, the raster's component number plus one (slivers left out).
     pub id: usize,
-    /// What coexists there: the structure most of the seed lines' cells in it
-    /// have (`None` when no seed line crosses it).
+    /// What coexists there: the structure most of the lines' cells in it
+    /// have (`None` when no line crosses it).
     pub structure: Option<Structure>,
     /// The names of the 1-D regions it holds (`II/V` where one region of the
     /// plane is two of a line), or a neutral label.
@@ -45,7 +48,7 @@ pub struct PlaneRegion {
     pub cells: usize,
     /// The centre `(first, second)` of one of its cells nearest its centroid.
     pub at: (f64, f64),
-    /// Whether the seed lines crossing it disagree on its structure (a sign of a
+    /// Whether the lines crossing it disagree on its structure (a sign of a
     /// curve the seeds did not find, or of cycles a line's study missed).
     pub conflicting: bool,
 }
@@ -53,11 +56,15 @@ pub struct PlaneRegion {
 /// Everything computed for one task of a region-map job.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RegionMapStudy {
-    /// The line studies: the seed lines in increasing second parameter, then
-    /// one line through each region no seed line crossed, in region order.
+    /// The line studies: the seed lines in increasing second parameter, the
+    /// check lines in their order, then one line through each region none of
+    /// them crossed, in region order.
     pub lines: Vec<LineStudy>,
     /// The traced curves and their codimension-two points.
     pub atlas: Atlas,
+    /// The raster's cells, and the narrowest band between curves that set
+    /// them (or that the cap on cells left unresolved).
+    pub resolution: Resolution,
     /// The window cut by the curves.
     pub raster: Raster,
     /// The regions of the plane.
@@ -66,8 +73,8 @@ pub struct RegionMapStudy {
     pub failures: Vec<Failure>,
 }
 
-/// Runs one map: the seed lines in parallel on the current rayon pool, then the
-/// curves, then the regions.
+/// Runs one map: the seed and check lines in parallel on the current rayon
+/// pool, then the curves from the seed lines, then the regions.
 pub fn run(
     params: NormalizedParams,
     m: &RegionMap,
@@ -100,14 +107,14 @@ pub fn run(
             .and_then(|x0| branches::run(at, &x0, &line_continuation, &heard));
         (value, study)
     };
-    let studies: Vec<_> = window
-        .seed_lines(m.seed_lines)
-        .into_par_iter()
-        .map(&study_line)
-        .collect();
+    let seed_values = window.seed_lines(m.seed_lines);
+    let mut values = seed_values.clone();
+    values.extend(&m.check_lines);
+    let studies: Vec<_> = values.into_par_iter().map(&study_line).collect();
     let mut lines = line_studies(studies, second, m.x_range, &mut failures);
     let seeds: Vec<SeedLine> = lines
         .iter()
+        .filter(|l| seed_values.contains(&l.second))
         .map(|l| {
             let cycles = l.study.cycles.iter().map(|c| (c.harmonics, &c.branch));
             SeedLine::from_branches(l.second, &l.study.equilibrium, cycles)
@@ -147,10 +154,11 @@ pub fn run(
         )
     }));
     stage.stage("regions");
-    let raster = Raster::new(window, &atlas, m.raster[0], m.raster[1]);
+    let resolution = Resolution::of(window, &atlas, m.raster, m.max_cells);
+    let raster = Raster::new(window, &atlas, &resolution);
     let mut regions = plane_regions(&raster, &lines);
-    // A line through each region no seed line crossed, at the second parameter
-    // of its cell nearest its centroid, to give it its structure.
+    // A line through each region no line crossed, at the second parameter of
+    // its cell nearest its centroid, to give it its structure.
     let unseen: Vec<f64> = regions
         .iter()
         .filter(|r| r.structure.is_none())
@@ -165,6 +173,7 @@ pub fn run(
     RegionMapStudy {
         lines,
         atlas,
+        resolution,
         raster,
         regions,
         failures,
@@ -199,7 +208,7 @@ fn line_studies(
 }
 
 /// The regions of the plane: each component of `raster` with the structures and
-/// names of the seed lines' regions whose cells lie in it.
+/// names of the lines' regions whose cells lie in it.
 fn plane_regions(raster: &Raster, lines: &[LineStudy]) -> Vec<PlaneRegion> {
     // Per component, each (structure, name) seen with the number of its cells.
     let mut seen: Vec<Vec<(Structure, String, usize)>> = vec![Vec::new(); raster.count];
@@ -222,12 +231,16 @@ fn plane_regions(raster: &Raster, lines: &[LineStudy]) -> Vec<PlaneRegion> {
             }
         }
     }
+    // Per component, its cells.
+    let mut cells: Vec<Vec<(usize, usize)>> = vec![Vec::new(); raster.count];
+    for (index, cell) in raster.cells.iter().enumerate() {
+        if let Some(k) = *cell {
+            cells[k].push((index % raster.columns, index / raster.columns));
+        }
+    }
     (0..raster.count)
         .filter_map(|k| {
-            let cells: Vec<(usize, usize)> = (0..raster.rows)
-                .flat_map(|j| (0..raster.columns).map(move |i| (i, j)))
-                .filter(|&(i, j)| raster.cells[j * raster.columns + i] == Some(k))
-                .collect();
+            let cells = &cells[k];
             let (ci, cj) = cells
                 .iter()
                 .fold((0.0, 0.0), |(a, b), &(i, j)| (a + i as f64, b + j as f64));
@@ -244,7 +257,7 @@ fn plane_regions(raster: &Raster, lines: &[LineStudy]) -> Vec<PlaneRegion> {
             if seen[k].is_empty() && cells.len() < SLIVER {
                 return None;
             }
-            // The structure most of the seed cells in it have (a line that misses
+            // The structure most of the lines' cells in it have (a line that misses
             // cycles no Hopf point gives birth to reads fewer of them).
             let mut votes: Vec<(Structure, usize)> = Vec::new();
             for (structure, _, n) in &seen[k] {
@@ -279,8 +292,9 @@ fn plane_regions(raster: &Raster, lines: &[LineStudy]) -> Vec<PlaneRegion> {
         .collect()
 }
 
-/// Components of fewer cells that no seed line crosses are left out: slivers
-/// between curves closer than a cell, walled off by the raster itself.
+/// Components of fewer cells that no line crosses are left out: slivers between
+/// curves closer than a cell (in a wedge where two curves meet), walled off by
+/// the raster itself.
 const SLIVER: usize = 10;
 
 /// The order of a paper region name (I-VI).

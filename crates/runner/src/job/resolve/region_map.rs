@@ -1,6 +1,6 @@
 //! The checks of `kind = "region_map"` (called by its study,
 //! `crate::kinds::region_map`): `[region_map]` (the plane, its window, seed and
-//! check lines, raster, search, curve steps), the `[continuation]` of its seed
+//! check lines, raster and its cap, search, curve steps), the `[continuation]` of its seed
 //! lines (whose parameter and range the plane sets; the cycle search on by
 //! default), and a sweep that leaves the plane alone.
 
@@ -13,6 +13,9 @@ use crate::job::schema::{JobFile, RegionMapFile, SweepFile};
 
 /// Most seed lines of one map (each is a full 1-D study).
 const SEED_LIMIT: usize = 100;
+
+/// The largest cap on a map's raster (16 bytes a cell: 1.6 GB).
+const CELL_LIMIT: usize = 100_000_000;
 
 impl Checker<'_> {
     /// `[region_map]` of a region-map job, and its seed lines' continuation.
@@ -82,6 +85,20 @@ impl Checker<'_> {
                 }
             }
         };
+        let max_cells = self.value(
+            &r.max_cells,
+            "region_map.max_cells",
+            RegionMap::MAX_CELLS,
+            |n| {
+                let (least, most) = (raster[0] * raster[1], CELL_LIMIT);
+                if !(least..=most).contains(&n) {
+                    return Err(format!(
+                        "must be from the raster's {least} cells to {most}, got {n}"
+                    ));
+                }
+                Ok(())
+            },
+        )?;
         let steps = self.steps(&r.steps, "region_map.steps", RegionMap::steps())?;
         let c = file.continuation.as_ref().map(|c| c.get_ref());
         let given_c = c.cloned().unwrap_or_default();
@@ -123,6 +140,7 @@ impl Checker<'_> {
                 seed_lines,
                 check_lines,
                 raster,
+                max_cells,
                 search,
                 steps,
             },

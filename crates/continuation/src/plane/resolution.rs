@@ -1,0 +1,302 @@
+//! The raster's resolution, chosen so that no region the curves bound is lost
+//! between them: a region narrower than a cell has no free cell, and the flood
+//! fill would never see it (the band between the two branches of a closed fold
+//! curve, say, a few thousandths of the window wide).
+//!
+//! The width of such a region is measured on the walls ([`super::walls`]) as a
+//! *channel*: at each vertex of a wall, the distance to the nearest other wall
+//! segment along a chord that is nearly normal to both (a double normal), the
+//! wall's own segments counting only beyond three chord lengths along it; a
+//! channel is a local maximum of that distance along the wall (the widest
+//! point of a band between two near-parallel walls). Where two walls meet (a
+//! crossing, a cusp, a fold curve's end on a Hopf curve, the tip of a closed
+//! curve) the distance falls to zero monotonically, with no maximum: such a
+//! wedge is a region narrower than any cell near its point, but it widens away
+//! from it and is resolved there. Each channel asks for cells whose extent
+//! across it is at most a fifth of its width (a straight band of width `g`
+//! holds a whole cell in every row once `w |c| + h |s| <= g / 2`, `(c, s)` the
+//! chord's direction, `w x h` the cell), on top of the base raster, within a cap
+//! on the cells; a channel the cap cannot resolve is reported.
+
+use super::atlas::Atlas;
+use super::walls::{walls, Wall};
+use super::window::Window;
+
+/// A chord counts as a double normal when its direction is within this cosine
+/// of the normals of both walls (about 76 degrees from both tangents).
+const NORMAL: f64 = 0.25;
+
+/// On its own wall, a chord's ends must lie this many chord lengths apart
+/// along the wall (a smooth turn's opposite points are pi/2 chords apart).
+const ALONG: f64 = 3.0;
+
+/// A channel's maximum holds over this many vertices each way.
+const REACH: usize = 2;
+
+/// The cells across a channel's width, at most: its width over this.
+const ACROSS: f64 = 5.0;
+
+/// A narrow band between walls, at its widest.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Channel {
+    /// Its width, in units of the window's sides (the chord's length in unit
+    /// coordinates).
+    pub width: f64,
+    /// The chord's direction (unit coordinates, unit length).
+    pub direction: [f64; 2],
+    /// The chord's midpoint, in unit coordinates.
+    pub at: [f64; 2],
+}
+
+impl Channel {
+    /// The cells `[columns, rows]` it asks for.
+    fn needs(&self) -> [f64; 2] {
+        self.direction.map(|d| ACROSS * d.abs() / self.width)
+    }
+
+    /// Whether a raster of `columns x rows` resolves it.
+    fn resolved(&self, columns: usize, rows: usize) -> bool {
+        let [c, r] = self.needs();
+        c <= columns as f64 + 1e-9 && r <= rows as f64 + 1e-9
+    }
+}
+
+/// The raster chosen for a window's walls.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Resolution {
+    /// Cells along the first parameter.
+    pub columns: usize,
+    /// Cells along the second parameter.
+    pub rows: usize,
+    /// The narrowest channel narrower than the base raster resolves (it set
+    /// the resolution), if any.
+    pub narrowest: Option<Channel>,
+    /// The narrowest channel the cap on cells leaves unresolved, if any.
+    pub unresolved: Option<Channel>,
+}
+
+impl Resolution {
+    /// The raster for the walls of `atlas` in `window`: `base` `[columns, rows]` at least, each axis
+    /// refined as the channels ask, at most `max_cells` cells in all (when
+    /// the channels ask for more, both axes are scaled back by one factor, not
+    /// below `base`).
+    pub fn of(window: Window, atlas: &Atlas, base: [usize; 2], max_cells: usize) -> Self {
+        let channels = channels(&walls(window, atlas), base);
+        let mut need = base.map(|b| b as f64);
+        for c in &channels {
+            let n = c.needs();
+            need = [need[0].max(n[0]), need[1].max(n[1])];
+        }
+        let [mut columns, mut rows] = need.map(|n| n.ceil() as usize);
+        let cap = max_cells.max(base[0] * base[1]);
+        if columns * rows > cap {
+            let f = (cap as f64 / (columns * rows) as f64).sqrt();
+            columns = ((columns as f64 * f) as usize).max(base[0]);
+            rows = (cap / columns).max(base[1]);
+            columns = (cap / rows).max(base[0]);
+        }
+        let narrowest = |resolved: &dyn Fn(&Channel) -> bool| {
+            channels
+                .iter()
+                .filter(|c| !resolved(c))
+                .min_by(|a, b| a.width.total_cmp(&b.width))
+                .copied()
+        };
+        Self {
+            columns,
+            rows,
+            narrowest: narrowest(&|c| c.resolved(base[0], base[1])),
+            unresolved: narrowest(&|c| c.resolved(columns, rows)),
+        }
+    }
+}
+
+/// The channels of `walls` narrower than the `base` raster could hold: on
+/// each side of each wall, the local maxima of the chords' widths along it.
+fn channels(walls: &[Wall], base: [usize; 2]) -> Vec<Channel> {
+    // Wider than this, a channel is resolved by the base raster in any direction.
+    let reach = ACROSS / base[0].min(base[1]).max(1) as f64;
+    let grid = Grid::new(walls, reach);
+    let mut channels = Vec::new();
+    for (w, wall) in walls.iter().enumerate() {
+        let n = wall.points.len();
+        let arclength = arclength(wall);
+        let chords: Vec<[Option<Channel>; 2]> = (0..n)
+            .map(|i| chords(walls, &grid, (w, i), &arclength, reach))
+            .collect();
+        let neighbour = |i: usize, k: isize| -> Option<usize> {
+            let j = i as isize + k;
+            match wall.closed {
+                true => Some(j.rem_euclid(n as isize) as usize),
+                false => usize::try_from(j).ok().filter(|&j| j < n),
+            }
+        };
+        for side in 0..2 {
+            for i in 0..n {
+                let Some(c) = chords[i][side] else { continue };
+                let widest = (1..=REACH as isize).flat_map(|k| [-k, k]).all(|k| {
+                    neighbour(i, k)
+                        .and_then(|j| chords[j][side])
+                        .is_some_and(|o| o.width <= c.width)
+                });
+                if widest {
+                    channels.push(c);
+                }
+            }
+        }
+    }
+    channels
+}
+
+/// The cumulative length of `wall` at each vertex, and its whole length.
+fn arclength(wall: &Wall) -> (Vec<f64>, f64) {
+    let mut s = vec![0.0];
+    for (p, q) in wall.segments() {
+        let last = s[s.len() - 1];
+        s.push(last + (q[0] - p[0]).hypot(q[1] - p[1]));
+    }
+    let total = s[s.len() - 1];
+    s.truncate(wall.points.len().max(1));
+    (s, total)
+}
+
+/// The shortest double normal from vertex `i` of wall `w` within `reach`, on
+/// each side of the wall (left of its direction, then right).
+fn chords(
+    walls: &[Wall],
+    grid: &Grid,
+    (w, i): (usize, usize),
+    (s, total): &(Vec<f64>, f64),
+    reach: f64,
+) -> [Option<Channel>; 2] {
+    let wall = &walls[w];
+    let n = wall.points.len();
+    let p = wall.points[i];
+    let ends = match (i.checked_sub(1), i + 1 < n, wall.closed) {
+        (Some(b), true, _) => Some((b, i + 1)),
+        (None, true, true) => Some((n - 1, i + 1)),
+        (Some(b), false, true) => Some((b, 0)),
+        _ => None,
+    };
+    let Some(tangent) = ends.and_then(|(b, a)| unit(sub(wall.points[a], wall.points[b]))) else {
+        return [None, None];
+    };
+    let mut best: [Option<Channel>; 2] = [None, None];
+    for segment in grid.near(p) {
+        let &Segment { wall: v, index: k, from: a, to: b } = segment;
+        let along = sub(b, a);
+        let length = along[0].hypot(along[1]);
+        if length == 0.0 {
+            continue;
+        }
+        let t = (dot(sub(p, a), along) / (length * length)).clamp(0.0, 1.0);
+        let chord = sub([a[0] + t * along[0], a[1] + t * along[1]], p);
+        let width = chord[0].hypot(chord[1]);
+        let side = usize::from(tangent[0] * chord[1] - tangent[1] * chord[0] < 0.0);
+        if width == 0.0 || width >= reach || best[side].is_some_and(|c| c.width <= width) {
+            continue;
+        }
+        let direction = [chord[0] / width, chord[1] / width];
+        let normal = |d: [f64; 2]| dot(direction, d).abs() <= NORMAL;
+        if !normal(tangent) || !normal([along[0] / length, along[1] / length]) {
+            continue;
+        }
+        if v == w {
+            let apart = (s[k] + t * length - s[i]).abs();
+            let apart = if wall.closed {
+                apart.min(total - apart)
+            } else {
+                apart
+            };
+            if apart < ALONG * width {
+                continue;
+            }
+        }
+        best[side] = Some(Channel {
+            width,
+            direction,
+            at: [p[0] + 0.5 * chord[0], p[1] + 0.5 * chord[1]],
+        });
+    }
+    best
+}
+
+/// A wall segment: its wall, its index along the wall, its ends.
+struct Segment {
+    wall: usize,
+    index: usize,
+    from: [f64; 2],
+    to: [f64; 2],
+}
+
+/// The walls' segments in square buckets of side `reach`, so that a vertex's
+/// chords within `reach` are looked for only among the nine buckets about it.
+struct Grid {
+    side: f64,
+    count: usize,
+    segments: Vec<Segment>,
+    buckets: Vec<Vec<usize>>,
+}
+
+impl Grid {
+    fn new(walls: &[Wall], reach: f64) -> Self {
+        // Buckets no smaller than `reach` (at most 1024 across the unit
+        // square), and a margin for walls on (or just past) its edges.
+        let across = ((1.0 / reach) as usize).clamp(1, 1024);
+        let count = across + 3;
+        let mut grid = Self {
+            side: 1.0 / across as f64,
+            count,
+            segments: Vec::new(),
+            buckets: vec![Vec::new(); count * count],
+        };
+        for (w, wall) in walls.iter().enumerate() {
+            for (k, (a, b)) in wall.segments().enumerate() {
+                let [i0, j0] = grid.bucket([a[0].min(b[0]), a[1].min(b[1])]);
+                let [i1, j1] = grid.bucket([a[0].max(b[0]), a[1].max(b[1])]);
+                for j in j0..=j1 {
+                    for i in i0..=i1 {
+                        grid.buckets[j * count + i].push(grid.segments.len());
+                    }
+                }
+                grid.segments.push(Segment {
+                    wall: w,
+                    index: k,
+                    from: a,
+                    to: b,
+                });
+            }
+        }
+        grid
+    }
+
+    /// The bucket of a point, clamped to the grid (one bucket of margin
+    /// below the square).
+    fn bucket(&self, p: [f64; 2]) -> [usize; 2] {
+        p.map(|x| ((x / self.side + 1.0).max(0.0) as usize).min(self.count - 1))
+    }
+
+    /// The segments in the buckets about `p`.
+    fn near(&self, p: [f64; 2]) -> impl Iterator<Item = &Segment> {
+        let [i, j] = self.bucket(p);
+        let rows = j.saturating_sub(1)..=(j + 1).min(self.count - 1);
+        rows.flat_map(move |j| {
+            let columns = i.saturating_sub(1)..=(i + 1).min(self.count - 1);
+            columns.flat_map(move |i| self.buckets[j * self.count + i].iter())
+        })
+        .map(|&k| &self.segments[k])
+    }
+}
+
+fn sub(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
+    [a[0] - b[0], a[1] - b[1]]
+}
+
+fn dot(a: [f64; 2], b: [f64; 2]) -> f64 {
+    a[0] * b[0] + a[1] * b[1]
+}
+
+fn unit(a: [f64; 2]) -> Option<[f64; 2]> {
+    let n = a[0].hypot(a[1]);
+    (n > 0.0).then(|| [a[0] / n, a[1] / n])
+}
