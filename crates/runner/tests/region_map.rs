@@ -6,6 +6,11 @@
 //! finds, and each of the study's regions is a named region of the plane with the
 //! same structure. The one seed line leaves a region uncrossed (IV, above it),
 //! which gets a 1-D line of its own (in region_lines.csv) and its name from it.
+//! The line yc = 1.75 crosses a band between two branches of a fold curve
+//! 0.0037 wide in xc, narrower than a cell of the map's base raster (0.02):
+//! the raster is refined until the band holds whole cells, and it is a region
+//! of the plane with the structure the 1-D study gives it (fixed point stable,
+//! one stable and three unstable cycles).
 //! The tables are checked for their documented columns (results/README.md,
 //! "Region maps").
 
@@ -14,7 +19,8 @@ mod common;
 use common::{run_ok, scratch, Csv};
 
 /// The window: xc in [-2, -0.4], yc in [1.6, 2.4], one seed line (yc = 2), the
-/// check line 2.2; the lines search for cycles (the map's default).
+/// check line 1.75, a base raster of 80 x 40 cells refined up to 400000; the
+/// lines search for cycles (the map's default).
 const MAP: &str = "name = \"small_map\"
 kind = \"region_map\"
 
@@ -22,8 +28,9 @@ kind = \"region_map\"
 x_range = [-2.0, -0.4]
 y_range = [1.6, 2.4]
 seed_lines = 1
-check_lines = [2.2]
+check_lines = [1.75]
 raster = [80, 40]
+max_cells = 400000
 
 [continuation]
 harmonics = 5
@@ -34,7 +41,7 @@ floquet = \"hill\"
 const LINE: &str = "name = \"line\"
 
 [model]
-yc = 2.2
+yc = 1.75
 
 [continuation]
 parameter = \"xc\"
@@ -46,7 +53,7 @@ floquet = \"hill\"
 ";
 
 /// The check line.
-const CHECK: f64 = 2.2;
+const CHECK: f64 = 1.75;
 
 /// The header of `table` is `columns`.
 fn has_columns(dir: &std::path::Path, table: &str, columns: &[&str]) -> Csv {
@@ -124,6 +131,8 @@ fn a_small_map_agrees_with_a_one_d_study_off_its_seeds() {
         ],
     );
     let special = Csv::read(&line.join("special_points.csv"));
+    let manifest: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(map.join("manifest.json")).unwrap()).unwrap();
     std::fs::remove_dir_all(&dir).unwrap();
 
     // A Hopf curve and fold curves were traced.
@@ -180,11 +189,32 @@ fn a_small_map_agrees_with_a_one_d_study_off_its_seeds() {
             structure(&one_d, r)
         );
     }
-    // The lines: the seed, then at least one extra line, each at the y of the
+    // The narrow band at the check line: the 1-D study's region between two
+    // folds 0.0037 apart, fixed point stable with one stable and three unstable
+    // cycles, is a region of the plane of that structure (above), found in a
+    // raster refined beyond the base (one cell 0.02 wide) with no band left
+    // unresolved.
+    let band = one_d
+        .rows
+        .iter()
+        .find(|r| structure(&one_d, r) == ["stable", "1", "3"].map(String::from))
+        .expect("the band's region at yc = 1.75");
+    let width = one_d.number(band, "end") - one_d.number(band, "start");
+    assert!(width > 0.003 && width < 0.005, "{width}");
+    let raster = &manifest["tasks"][0]["raster"];
+    let columns = raster["columns"].as_u64().unwrap();
+    assert!(columns as f64 * width / 1.6 >= 3.0, "{raster}");
+    assert!(raster["unresolved"].is_null(), "{raster}");
+    // The lines: the seed, the check line, then at least one extra line, each at the y of the
     // region it was run for.
     let ys: Vec<f64> = lines.rows.iter().map(|r| lines.number(r, "yc")).collect();
     assert_eq!(ys[0], 2.0);
-    let extra: Vec<f64> = ys.iter().copied().filter(|&y| y != 2.0).collect();
+    assert!(ys.contains(&CHECK), "{ys:?}");
+    let extra: Vec<f64> = ys
+        .iter()
+        .copied()
+        .filter(|&y| y != 2.0 && y != CHECK)
+        .collect();
     assert!(!extra.is_empty(), "{ys:?}");
     for y in extra {
         assert!(plane.rows.iter().any(|p| plane.number(p, "yc") == y), "{y}");

@@ -81,8 +81,12 @@ pub fn trace_boundaries(
     lines: &[SeedLine],
     settings: &AtlasSettings,
 ) -> Atlas {
-    let mut crossing_lines: Vec<f64> = lines.iter().map(|l| l.second).collect();
-    crossing_lines.extend(&settings.check_lines);
+    let mut crossing_lines: Vec<f64> = Vec::new();
+    for &line in lines.iter().map(|l| &l.second).chain(&settings.check_lines) {
+        if !crossing_lines.contains(&line) {
+            crossing_lines.push(line);
+        }
+    }
     let tolerance = settings.same_curve * (window.first[1] - window.first[0]);
     let s = &settings.trace;
     let mut atlas = Atlas {

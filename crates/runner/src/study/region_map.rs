@@ -74,7 +74,7 @@ pub struct RegionMapStudy {
 }
 
 /// Runs one map: the seed and check lines in parallel on the current rayon
-/// pool, then the curves from the seed lines, then the regions.
+/// pool, then the curves from their special points, then the regions.
 pub fn run(
     params: NormalizedParams,
     m: &RegionMap,
@@ -107,14 +107,15 @@ pub fn run(
             .and_then(|x0| branches::run(at, &x0, &line_continuation, &heard));
         (value, study)
     };
-    let seed_values = window.seed_lines(m.seed_lines);
-    let mut values = seed_values.clone();
+    let mut values = window.seed_lines(m.seed_lines);
     values.extend(&m.check_lines);
     let studies: Vec<_> = values.into_par_iter().map(&study_line).collect();
     let mut lines = line_studies(studies, second, m.x_range, &mut failures);
+    // The check lines seed curves too, after the seed lines: a point of theirs
+    // on no curve traced from a seed line (a closed curve between two seed
+    // lines, say) starts one.
     let seeds: Vec<SeedLine> = lines
         .iter()
-        .filter(|l| seed_values.contains(&l.second))
         .map(|l| {
             let cycles = l.study.cycles.iter().map(|c| (c.harmonics, &c.branch));
             SeedLine::from_branches(l.second, &l.study.equilibrium, cycles)
