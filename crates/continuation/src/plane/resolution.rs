@@ -12,7 +12,8 @@
 //! crossing, a cusp, a fold curve's end on a Hopf curve, the tip of a closed
 //! curve) the distance falls to zero monotonically, with no maximum: such a
 //! wedge is a region narrower than any cell near its point, but it widens away
-//! from it and is resolved there. Each channel asks for cells whose extent
+//! from it and is resolved there (at its widest, which may be where its walls
+//! leave the window). Each channel asks for cells whose extent
 //! across it is at most a fifth of its width (a straight band of width `g`
 //! holds a whole cell in every row once `w |c| + h |s| <= g / 2`, `(c, s)` the
 //! chord's direction, `w x h` the cell), on top of the base raster, within a cap
@@ -134,10 +135,14 @@ fn channels(walls: &[Wall], base: [usize; 2]) -> Vec<Channel> {
         for side in 0..2 {
             for i in 0..n {
                 let Some(c) = chords[i][side] else { continue };
+                // Past an open wall's end (where a band may be widest, at the
+                // window's edge) there is nothing to compare with.
+                let end = |j: usize| !wall.closed && (j == 0 || j + 1 == n);
                 let widest = (1..=REACH as isize).flat_map(|k| [-k, k]).all(|k| {
-                    neighbour(i, k)
-                        .and_then(|j| chords[j][side])
-                        .is_some_and(|o| o.width <= c.width)
+                    neighbour(i, k).is_none_or(|j| match chords[j][side] {
+                        Some(o) => o.width <= c.width,
+                        None => end(j),
+                    })
                 });
                 if widest {
                     channels.push(c);
@@ -183,7 +188,12 @@ fn chords(
     };
     let mut best: [Option<Channel>; 2] = [None, None];
     for segment in grid.near(p) {
-        let &Segment { wall: v, index: k, from: a, to: b } = segment;
+        let &Segment {
+            wall: v,
+            index: k,
+            from: a,
+            to: b,
+        } = segment;
         let along = sub(b, a);
         let length = along[0].hypot(along[1]);
         if length == 0.0 {
