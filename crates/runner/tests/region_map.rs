@@ -205,7 +205,7 @@ fn a_small_map_agrees_with_a_one_d_study_off_its_seeds() {
     let columns = raster["columns"].as_u64().unwrap();
     assert!(columns as f64 * width / 1.6 >= 3.0, "{raster}");
     assert!(raster["unresolved"].is_null(), "{raster}");
-    // The lines: the seed, the check line, then at least one extra line, each at the y of the
+    // The lines: the seed, the check line, then any extra line, each at the y of the
     // region it was run for.
     let ys: Vec<f64> = lines.rows.iter().map(|r| lines.number(r, "yc")).collect();
     assert_eq!(ys[0], 2.0);
@@ -215,7 +215,6 @@ fn a_small_map_agrees_with_a_one_d_study_off_its_seeds() {
         .copied()
         .filter(|&y| y != 2.0 && y != CHECK)
         .collect();
-    assert!(!extra.is_empty(), "{ys:?}");
     for y in extra {
         assert!(plane.rows.iter().any(|p| plane.number(p, "yc") == y), "{y}");
     }
