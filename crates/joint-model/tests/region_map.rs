@@ -78,6 +78,7 @@ fn atlas() -> &'static Atlas {
                     hopf,
                     folds,
                     tori: Vec::new(),
+                    doublings: Vec::new(),
                 }
             })
             .collect();

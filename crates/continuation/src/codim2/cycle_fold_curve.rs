@@ -15,16 +15,17 @@
 //! unknowns `(q, w, second)` with the tracked parameter `first`. The phase
 //! condition is the paper's `b_11 = 0`.
 
-use faer::{Mat, MatMut};
+use faer::Mat;
 
-use super::numeric::{linearize_by_differences, second_parameter_direction};
+use super::numeric::{second_parameter_direction, Differenced};
 use super::{Codim2Error, TwoParameterFamily};
-use crate::arclength::{unit, Point, Problem, ProblemError};
+use crate::arclength::{unit, Point, ProblemError};
 use crate::hb::{HarmonicBalance, Layout, Part};
 use crate::linear::DenseLu;
 use crate::periodic::CyclePoint;
 
-/// The extended system of a fold-of-cycles curve as an arclength [`Problem`].
+/// The extended system of a fold-of-cycles curve as an arclength
+/// [`crate::arclength::Problem`].
 pub struct CycleFoldCurve<'a, F: TwoParameterFamily + ?Sized> {
     family: &'a F,
     hb: HarmonicBalance,
@@ -235,7 +236,9 @@ fn first_harmonic(layout: Layout, coefficients: &[f64]) -> f64 {
         .fold(0.0, f64::max)
 }
 
-impl<F: TwoParameterFamily + ?Sized> Problem for CycleFoldCurve<'_, F> {
+/// The exact residual; its derivatives by central differences (`g` is a
+/// bordered solve, whose derivative would need second derivatives of the HB).
+impl<F: TwoParameterFamily + ?Sized> Differenced for CycleFoldCurve<'_, F> {
     fn dim(&self) -> usize {
         self.hb.layout().len() + 2
     }
@@ -245,18 +248,5 @@ impl<F: TwoParameterFamily + ?Sized> Problem for CycleFoldCurve<'_, F> {
         self.fill(x, first, r)?;
         r[m + 1] = self.bordered_solve(false)?[m + 1];
         Ok(())
-    }
-
-    /// The exact residual; its derivatives by central differences (`g` is a
-    /// bordered solve, whose derivative would need second derivatives of the HB).
-    fn linearize(
-        &mut self,
-        x: &[f64],
-        first: f64,
-        r: &mut [f64],
-        jx: MatMut<'_, f64>,
-        jl: &mut [f64],
-    ) -> Result<(), ProblemError> {
-        linearize_by_differences(self, x, first, r, jx, jl)
     }
 }

@@ -13,16 +13,17 @@
 //! parameter `first`. The curve may turn in either parameter; the tangent
 //! components of `first` and `second` are the test functions of those turns.
 
-use faer::{c64, MatMut};
+use faer::c64;
 
 use super::lyapunov::{first_lyapunov_coefficient, FirstLyapunov};
-use super::numeric::{linearize_by_differences, second_parameter_direction};
+use super::numeric::{second_parameter_direction, Differenced};
 use super::{Codim2Error, TwoParameterFamily};
-use crate::arclength::{Point, Problem, ProblemError};
+use crate::arclength::{Point, ProblemError};
 use crate::equilibrium::HopfPoint;
 use crate::polynomial::PolynomialSystem;
 
-/// The extended system of a Hopf curve as an arclength [`Problem`].
+/// The extended system of a Hopf curve as an arclength
+/// [`crate::arclength::Problem`].
 pub struct HopfCurve<'a, F: TwoParameterFamily + ?Sized> {
     family: &'a F,
     dofs: usize,
@@ -163,25 +164,14 @@ impl<'a, F: TwoParameterFamily + ?Sized> HopfCurve<'a, F> {
     }
 }
 
-impl<F: TwoParameterFamily + ?Sized> Problem for HopfCurve<'_, F> {
+/// The exact residual; its derivatives by central differences (the model is
+/// rebuilt at every parameter value, so there is no closed form to use).
+impl<F: TwoParameterFamily + ?Sized> Differenced for HopfCurve<'_, F> {
     fn dim(&self) -> usize {
         3 * self.dofs + 2
     }
 
     fn residual(&mut self, x: &[f64], first: f64, r: &mut [f64]) -> Result<(), ProblemError> {
         self.evaluate(x, first, r)
-    }
-
-    /// The exact residual; its derivatives by central differences (the model is
-    /// rebuilt at every parameter value, so there is no closed form to use).
-    fn linearize(
-        &mut self,
-        x: &[f64],
-        first: f64,
-        r: &mut [f64],
-        jx: MatMut<'_, f64>,
-        jl: &mut [f64],
-    ) -> Result<(), ProblemError> {
-        linearize_by_differences(self, x, first, r, jx, jl)
     }
 }

@@ -5,12 +5,13 @@
 //! of folds of harmonic-balance cycles, with the test functions of their cusps
 //! (the fold's quadratic normal-form coefficient) and of their ends at Bautin
 //! points (zero amplitude); and curves of torus (Neimark-Sacker) points of
-//! harmonic-balance cycles, on Hill's pencil.
+//! harmonic-balance cycles, on Hill's pencil; and curves of period doublings
+//! of harmonic-balance cycles, on the period-doubled problem's odd harmonics.
 //!
 //! The curves are [`crate::arclength::Problem`]s: the first parameter is the
 //! tracked one, the second is an unknown, so a curve turns freely in both.
-//! Kuznetsov, *Elements of Applied Bifurcation Theory* (3rd ed., sections 3.5, 5.4
-//! and 10.2), is the reference for the formulas and their conventions.
+//! Kuznetsov, *Elements of Applied Bifurcation Theory* (3rd ed., sections 3.5, 5.4,
+//! 10.2 and 10.3), is the reference for the formulas and their conventions.
 
 mod cycle_fold_curve;
 mod error;
@@ -18,6 +19,7 @@ mod expansion;
 mod hopf_curve;
 mod lyapunov;
 mod numeric;
+mod period_doubling_curve;
 mod torus_curve;
 
 pub use cycle_fold_curve::{CycleFoldCurve, CycleFoldPoint, CycleFoldTests};
@@ -25,6 +27,7 @@ pub use error::Codim2Error;
 pub use expansion::{LocalExpansion, PolynomialExpansion};
 pub use hopf_curve::{HopfCurve, HopfCurvePoint, HopfCurveTests};
 pub use lyapunov::{first_lyapunov_coefficient, lyapunov_of_expansion, FirstLyapunov};
+pub use period_doubling_curve::{PeriodDoublingCurve, PeriodDoublingPoint};
 pub use torus_curve::{TorusCurve, TorusPoint};
 
 use crate::family::FamilyError;

@@ -67,43 +67,63 @@ pub(crate) fn eigenvector_near(a: &Mat<f64>, target: c64) -> Result<Vec<c64>, Co
     Ok((0..n).map(|i| u[(i, k)]).collect())
 }
 
-/// `dR/dx` and `dR/dlambda` of `problem` at `(x, lambda)` by central differences
-/// (relative step `1e-7`), and `R` itself into `r`: for extended systems whose
-/// model is rebuilt at every parameter value, where no closed form is at hand.
-pub(crate) fn linearize_by_differences<P: Problem + ?Sized>(
-    problem: &mut P,
-    x: &[f64],
-    lambda: f64,
-    r: &mut [f64],
-    mut jx: MatMut<'_, f64>,
-    jl: &mut [f64],
-) -> Result<(), ProblemError> {
-    problem.residual(x, lambda, r)?;
-    let n = x.len();
-    let (mut plus, mut minus, mut y) = (vec![0.0; n], vec![0.0; n], x.to_vec());
-    for j in 0..=n {
-        let base = if j < n { x[j] } else { lambda };
-        let h = 1e-7 * (1.0 + base.abs());
-        if j < n {
-            y[j] = base + h;
-            problem.residual(&y, lambda, &mut plus)?;
-            y[j] = base - h;
-            problem.residual(&y, lambda, &mut minus)?;
-            y[j] = base;
-        } else {
-            problem.residual(&y, lambda + h, &mut plus)?;
-            problem.residual(&y, lambda - h, &mut minus)?;
-        }
-        for i in 0..n {
-            let d = (plus[i] - minus[i]) / (2.0 * h);
+/// An extended system whose residual is exact and whose derivatives are central
+/// differences of it: for systems whose model is rebuilt at every parameter
+/// value, where no closed form is at hand. Every such system is a [`Problem`].
+pub(crate) trait Differenced {
+    /// The number of unknowns (and of equations).
+    fn dim(&self) -> usize;
+
+    /// Writes `R(x, lambda)` into `r`.
+    fn residual(&mut self, x: &[f64], lambda: f64, r: &mut [f64]) -> Result<(), ProblemError>;
+}
+
+impl<P: Differenced> Problem for P {
+    fn dim(&self) -> usize {
+        Differenced::dim(self)
+    }
+
+    fn residual(&mut self, x: &[f64], lambda: f64, r: &mut [f64]) -> Result<(), ProblemError> {
+        Differenced::residual(self, x, lambda, r)
+    }
+
+    /// `R` into `r`, and `dR/dx`, `dR/dlambda` by central differences (relative
+    /// step `1e-7`).
+    fn linearize(
+        &mut self,
+        x: &[f64],
+        lambda: f64,
+        r: &mut [f64],
+        mut jx: MatMut<'_, f64>,
+        jl: &mut [f64],
+    ) -> Result<(), ProblemError> {
+        Differenced::residual(self, x, lambda, r)?;
+        let n = x.len();
+        let (mut plus, mut minus, mut y) = (vec![0.0; n], vec![0.0; n], x.to_vec());
+        for j in 0..=n {
+            let base = if j < n { x[j] } else { lambda };
+            let h = 1e-7 * (1.0 + base.abs());
             if j < n {
-                jx[(i, j)] = d;
+                y[j] = base + h;
+                Differenced::residual(self, &y, lambda, &mut plus)?;
+                y[j] = base - h;
+                Differenced::residual(self, &y, lambda, &mut minus)?;
+                y[j] = base;
             } else {
-                jl[i] = d;
+                Differenced::residual(self, &y, lambda + h, &mut plus)?;
+                Differenced::residual(self, &y, lambda - h, &mut minus)?;
+            }
+            for i in 0..n {
+                let d = (plus[i] - minus[i]) / (2.0 * h);
+                if j < n {
+                    jx[(i, j)] = d;
+                } else {
+                    jl[i] = d;
+                }
             }
         }
+        Ok(())
     }
-    Ok(())
 }
 
 /// The start direction of a curve whose unknowns (and tracked parameter) number

@@ -19,18 +19,19 @@
 //! `(q, w, second, beta)` with the tracked parameter `first` (Kuznetsov 3rd ed.,
 //! section 10.3.3, on the minimally augmented Neimark-Sacker system of a cycle).
 
-use faer::{c64, Mat, MatMut};
+use faer::{c64, Mat};
 
-use super::numeric::{linearize_by_differences, second_parameter_direction};
+use super::numeric::{second_parameter_direction, Differenced};
 use super::{Codim2Error, TwoParameterFamily};
-use crate::arclength::{Point, Problem, ProblemError};
+use crate::arclength::{Point, ProblemError};
 use crate::floquet::hill_multipliers;
 use crate::hb::{HarmonicBalance, Layout, Part};
 use crate::linear::DenseLu;
 use crate::periodic::CyclePoint;
 use crate::polynomial::PolynomialSystem;
 
-/// The extended system of a torus curve as an arclength [`Problem`].
+/// The extended system of a torus curve as an arclength
+/// [`crate::arclength::Problem`].
 pub struct TorusCurve<'a, F: TwoParameterFamily + ?Sized> {
     family: &'a F,
     hb: HarmonicBalance,
@@ -267,7 +268,9 @@ fn pencil_parts(
     }
 }
 
-impl<F: TwoParameterFamily + ?Sized> Problem for TorusCurve<'_, F> {
+/// The exact residual; its derivatives by central differences (`g` is a
+/// bordered solve, whose derivative would need second derivatives of the HB).
+impl<F: TwoParameterFamily + ?Sized> Differenced for TorusCurve<'_, F> {
     fn dim(&self) -> usize {
         self.hb.layout().len() + 3
     }
@@ -279,18 +282,5 @@ impl<F: TwoParameterFamily + ?Sized> Problem for TorusCurve<'_, F> {
         r[m + 1] = g.re;
         r[m + 2] = g.im;
         Ok(())
-    }
-
-    /// The exact residual; its derivatives by central differences (`g` is a
-    /// bordered solve, whose derivative would need second derivatives of the HB).
-    fn linearize(
-        &mut self,
-        x: &[f64],
-        first: f64,
-        r: &mut [f64],
-        jx: MatMut<'_, f64>,
-        jl: &mut [f64],
-    ) -> Result<(), ProblemError> {
-        linearize_by_differences(self, x, first, r, jx, jl)
     }
 }

@@ -1,15 +1,18 @@
 //! Every boundary through the seeds of a window: a Hopf curve from every Hopf
-//! point, a fold-of-cycles curve from every cycle fold and a torus curve from
-//! every torus point of the seed lines,
+//! point, a fold-of-cycles curve from every cycle fold, a torus curve from
+//! every torus point and a period-doubling curve from every period-doubling
+//! point of the seed lines,
 //! each traced once (a seed that lies on a curve already traced is skipped), and
 //! the codimension-two points of all of them with the curves that meet there.
 
 use super::boundary::{Boundary, BoundaryKind, Codim2Kind, Codim2Point};
-use super::curves::{fold_events, hopf_events, torus_events};
+use super::curves::{fold_events, hopf_events, turn_events};
 use super::seeds::SeedLine;
 use super::trace::{trace, TraceError, TraceSettings, Traced};
 use super::window::Window;
-use crate::codim2::{CycleFoldCurve, HopfCurve, TorusCurve, TwoParameterFamily};
+use crate::codim2::{
+    CycleFoldCurve, HopfCurve, PeriodDoublingCurve, TorusCurve, TwoParameterFamily,
+};
 
 /// The model in the plane, in the two forms the curves need.
 #[derive(Clone, Copy)]
@@ -65,8 +68,8 @@ pub struct SeedFailure {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Atlas {
     /// The curves, ids 1, 2, ... in the order traced (seed lines in order, on
-    /// each the Hopf points, then the folds, then the torus points, each in
-    /// increasing first parameter).
+    /// each the Hopf points, then the folds, then the torus points, then the
+    /// period-doubling points, each in increasing first parameter).
     pub curves: Vec<Boundary>,
     /// Their codimension-two points and turns, curve by curve in order along it.
     pub codim2: Vec<Codim2Point>,
@@ -112,7 +115,7 @@ pub fn trace_boundaries(
     };
     let hopf_events = hopf_events();
     let fold_events = fold_events();
-    let torus_events = torus_events();
+    let turn_events = turn_events();
     for line in lines {
         let second = line.second;
         for h in &line.hopf {
@@ -133,7 +136,8 @@ pub fn trace_boundaries(
         }
         let cycle_seeds = [
             (BoundaryKind::CycleFold, &line.folds, &fold_events),
-            (BoundaryKind::Torus, &line.tori, &torus_events),
+            (BoundaryKind::Torus, &line.tori, &turn_events),
+            (BoundaryKind::PeriodDoubling, &line.doublings, &turn_events),
         ];
         for (kind, seeds, events) in cycle_seeds {
             for f in seeds {
@@ -146,6 +150,15 @@ pub fn trace_boundaries(
                 let traced = match kind {
                     BoundaryKind::Torus => trace(
                         || TorusCurve::start(plane.cycles, cycle, second, n, s.scale),
+                        kind,
+                        harmonics,
+                        window,
+                        &crossing_lines,
+                        events,
+                        s,
+                    ),
+                    BoundaryKind::PeriodDoubling => trace(
+                        || PeriodDoublingCurve::start(plane.cycles, cycle, second, n, s.scale),
                         kind,
                         harmonics,
                         window,

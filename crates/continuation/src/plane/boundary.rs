@@ -12,6 +12,8 @@ pub enum BoundaryKind {
     /// Torus (Neimark-Sacker) points of harmonic-balance cycles (a pair of
     /// multipliers on the unit circle).
     Torus,
+    /// Period doublings (flips) of harmonic-balance cycles (a multiplier at -1).
+    PeriodDoubling,
 }
 
 impl BoundaryKind {
@@ -21,6 +23,7 @@ impl BoundaryKind {
             BoundaryKind::Hopf => "hopf",
             BoundaryKind::CycleFold => "cycle_fold",
             BoundaryKind::Torus => "torus",
+            BoundaryKind::PeriodDoubling => "period_doubling",
         }
     }
 }
@@ -53,6 +56,8 @@ pub enum Measure {
         /// `e^(+-i theta)`.
         angle: f64,
     },
+    /// A period-doubling curve point (no quantity of its own).
+    PeriodDoubling,
 }
 
 /// One point of a boundary curve.
@@ -158,7 +163,7 @@ pub struct Boundary {
     pub id: usize,
     /// Its kind.
     pub kind: BoundaryKind,
-    /// Harmonics of the cycles (fold-of-cycles curves only).
+    /// Harmonics of the cycles (curves of cycles only).
     pub harmonics: Option<usize>,
     /// Its points in order along the curve.
     pub points: Vec<BoundaryPoint>,

@@ -1,12 +1,15 @@
 //! The kinds of boundary on the plane tracer: the codim2 module's extended
-//! systems ([`HopfCurve`], [`CycleFoldCurve`], [`TorusCurve`]) read as plane
+//! systems ([`HopfCurve`], [`CycleFoldCurve`], [`TorusCurve`],
+//! [`PeriodDoublingCurve`]) read as plane
 //! points, and the test functions of the codimension-two points (Bautin,
 //! Bogdanov-Takens, zero-Hopf; cusps of fold curves) and turns met along each.
 
 use super::boundary::{BoundaryPoint, Codim2Kind, Measure};
 use super::trace::{BoundaryProblem, SignChange};
 use crate::arclength::{Point, ProblemError};
-use crate::codim2::{Codim2Error, CycleFoldCurve, HopfCurve, TorusCurve, TwoParameterFamily};
+use crate::codim2::{
+    Codim2Error, CycleFoldCurve, HopfCurve, PeriodDoublingCurve, TorusCurve, TwoParameterFamily,
+};
 
 impl<F: TwoParameterFamily + ?Sized> BoundaryProblem for HopfCurve<'_, F> {
     /// The point with `l1` and `det K_t`; a failing normal form leaves them
@@ -83,6 +86,23 @@ impl<F: TwoParameterFamily + ?Sized> BoundaryProblem for TorusCurve<'_, F> {
     }
 }
 
+impl<F: TwoParameterFamily + ?Sized> BoundaryProblem for PeriodDoublingCurve<'_, F> {
+    fn boundary_point(&mut self, p: &Point) -> Result<BoundaryPoint, ProblemError> {
+        let c = self.point(p);
+        Ok(BoundaryPoint {
+            first: c.first,
+            second: c.second,
+            omega: c.omega,
+            turning: c.turning,
+            measure: Measure::PeriodDoubling,
+        })
+    }
+
+    fn start_direction(&self, up: bool) -> Vec<f64> {
+        self.direction(up)
+    }
+}
+
 fn turn_first(p: &BoundaryPoint) -> Option<f64> {
     Some(p.turning[0])
 }
@@ -144,7 +164,7 @@ pub(crate) fn fold_events() -> Vec<SignChange> {
     events
 }
 
-/// The events of a torus curve: its turns.
-pub(crate) fn torus_events() -> Vec<SignChange> {
+/// The events of a torus or period-doubling curve: its turns.
+pub(crate) fn turn_events() -> Vec<SignChange> {
     TURNS.into()
 }

@@ -1,5 +1,6 @@
 //! Maps in a plane of two parameters: every boundary curve that crosses a window
-//! (Hopf curves of the fixed point, fold-of-cycles and torus curves of cycles),
+//! (Hopf curves of the fixed point, fold-of-cycles, torus and period-doubling
+//! curves of cycles),
 //! traced from the special points of a few 1-D studies (the seed lines) on the
 //! one branch driver, with their crossings of given lines, their
 //! codimension-two points (Bautin, Bogdanov-Takens, zero-Hopf, cusps), their

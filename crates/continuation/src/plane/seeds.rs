@@ -8,8 +8,8 @@
 use crate::equilibrium::{EquilibriumBranch, HopfPoint};
 use crate::periodic::{CyclePoint, PeriodicBranch, SpecialKind};
 
-/// A fold (or a torus point) of a cycle branch, with the harmonics of that
-/// branch.
+/// A fold (or a torus or period-doubling point) of a cycle branch, with the
+/// harmonics of that branch.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FoldSeed {
     /// The located fold cycle (coordinates of the cycles' family).
@@ -30,12 +30,14 @@ pub struct SeedLine {
     pub folds: Vec<FoldSeed>,
     /// The torus points of its cycle branches.
     pub tori: Vec<FoldSeed>,
+    /// The period-doubling points of its cycle branches.
+    pub doublings: Vec<FoldSeed>,
 }
 
 impl SeedLine {
     /// The seeds of a line study at `second`: the Hopf points of `equilibrium`
-    /// and the located folds and torus points of `cycles` (each branch with its
-    /// harmonics).
+    /// and the located folds, torus and period-doubling points of `cycles` (each
+    /// branch with its harmonics).
     pub fn from_branches<'a>(
         second: f64,
         equilibrium: &EquilibriumBranch,
@@ -61,6 +63,7 @@ impl SeedLine {
             hopf: equilibrium.hopf.clone(),
             folds: of_kind(SpecialKind::Fold),
             tori: of_kind(SpecialKind::Torus),
+            doublings: of_kind(SpecialKind::PeriodDoubling),
         }
     }
 }

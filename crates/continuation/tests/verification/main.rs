@@ -7,4 +7,5 @@ mod fold_crossing;
 mod hopf;
 mod koopman_hill;
 mod level_event;
+mod period_doubling;
 mod problems;

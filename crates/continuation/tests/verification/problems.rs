@@ -116,6 +116,102 @@ impl RotatingFlutter {
     }
 }
 
+/// The rotating flutter oscillator ([`RotatingFlutter`]) driving a third,
+/// damped linear oscillator parametrically:
+///
+/// ```text
+/// u3'' + 2 zeta u3' + (1 + epsilon u1) u3 = 0,
+/// ```
+///
+/// in the parameters `(kappa, epsilon)`. The drive is one way, so `u3 = 0` on
+/// the flutter's exactly circular cycle `u1 = R cos(omega t)`, and the cycle's
+/// multipliers are the flutter's and those of the damped Mathieu equation
+/// `u3'' + 2 zeta u3' + (1 + epsilon R cos(omega t)) u3 = 0`. Near
+/// `omega = 2` that equation's principal instability tongue opens: its
+/// boundary, where a multiplier is `-1`, is a curve of period doublings of the
+/// cycle in the plane (a U with its tip at the threshold `epsilon R ~ 4 zeta`).
+#[derive(Debug, Clone, Copy)]
+pub struct FlutterMathieu {
+    /// The flutter (`c`, `gamma`).
+    pub flutter: RotatingFlutter,
+    /// The driven oscillator's damping ratio `zeta`.
+    pub zeta: f64,
+}
+
+impl FlutterMathieu {
+    pub fn system(&self, kappa: f64, epsilon: f64) -> Result<PolynomialSystem, FamilyError> {
+        let (c, g) = (self.flutter.c, self.flutter.gamma);
+        let term = |equation, coefficient, powers: [u8; 3]| Monomial {
+            equation,
+            coefficient,
+            powers: powers.to_vec(),
+        };
+        PolynomialSystem::autonomous(
+            Mat::<f64>::identity(3, 3),
+            faer::mat![[c, 0.0, 0.0], [0.0, c, 0.0], [0.0, 0.0, 2.0 * self.zeta]],
+            faer::mat![[1.0, kappa, 0.0], [-kappa, 1.0, 0.0], [0.0, 0.0, 1.0]],
+            vec![
+                term(0, g, [3, 0, 0]),
+                term(0, g, [1, 2, 0]),
+                term(1, g, [2, 1, 0]),
+                term(1, g, [0, 3, 0]),
+                term(2, epsilon, [1, 0, 1]),
+            ],
+        )
+        .map_err(|e| FamilyError {
+            lambda: kappa,
+            message: e.to_string(),
+        })
+    }
+
+    /// The multipliers of the damped Mathieu equation along the exact cycle at
+    /// `(kappa, epsilon)`, by direct integration of its fundamental matrix over
+    /// one period (DOPRI5, rtol 1e-12), independent of harmonic balance.
+    pub fn mathieu_multipliers(&self, kappa: f64, epsilon: f64) -> Option<[c64; 2]> {
+        let (r, omega) = self.flutter.cycle(kappa)?;
+        let field = Mathieu {
+            damping: 2.0 * self.zeta,
+            depth: epsilon * r,
+            omega,
+        };
+        let solver = Dopri5 {
+            rtol: 1e-12,
+            atol: 1e-14,
+            ..Dopri5::default()
+        };
+        let mut phi = [1.0, 0.0, 0.0, 1.0];
+        solver
+            .integrate(&field, 0.0, &mut phi, 2.0 * PI / omega, &mut Dopri5Work::new(4))
+            .ok()?;
+        // Columns (x, v) of the two solutions started at (1, 0) and (0, 1).
+        let monodromy = faer::mat![[phi[0], phi[2]], [phi[1], phi[3]]];
+        let rho = monodromy.eigenvalues().ok()?;
+        Some([rho[0], rho[1]])
+    }
+}
+
+/// The damped Mathieu equation `x'' + damping x' + (1 + depth cos(omega t)) x = 0`
+/// for two solutions at once: `(x_a, v_a, x_b, v_b)`.
+struct Mathieu {
+    damping: f64,
+    depth: f64,
+    omega: f64,
+}
+
+impl VectorField for Mathieu {
+    fn dim(&self) -> usize {
+        4
+    }
+
+    fn eval(&self, t: f64, z: &[f64], dz: &mut [f64]) {
+        let stiffness = 1.0 + self.depth * (self.omega * t).cos();
+        for k in [0, 2] {
+            dz[k] = z[k + 1];
+            dz[k + 1] = -self.damping * z[k + 1] - stiffness * z[k];
+        }
+    }
+}
+
 /// The forced Duffing oscillator `u'' + 2 zeta u' + u + gamma u^3 = F cos(Omega t)`
 /// in the parameter `Omega`.
 #[derive(Debug, Clone, Copy)]

@@ -38,6 +38,7 @@ pub fn curves(t: &Task, m: &RegionMapStudy) -> Vec<Vec<Cell>> {
                         [None, None, Some(amplitude), cusp, None]
                     }
                     Measure::Torus { angle } => [None, None, None, None, Some(angle)],
+                    Measure::PeriodDoubling => [None; 5],
                 };
                 row.extend(values.map(optional));
                 row.extend([Cell::Float(p.turning[0]), Cell::Float(p.turning[1])]);
