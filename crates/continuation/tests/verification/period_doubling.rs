@@ -47,10 +47,15 @@ fn doublings(epsilon: f64) -> Vec<CyclePoint> {
         .unwrap()
         .hopf;
     assert_eq!(hopf.len(), 1, "{hopf:?}");
-    let cycles = PeriodicSettings {
+    // Short steps: where the tongue is wide the complex pair meets on the
+    // negative axis just before a multiplier passes -1, and a step over both
+    // sees no real multiplier before it (the crossing goes undetected).
+    let mut cycles = PeriodicSettings {
         lambda_tolerance: 1e-12,
+        max_points: 5000,
         ..settings(HARMONICS, 0.05, WINDOW.first[1])
     };
+    cycles.arclength.max_step = 0.01;
     branch_from_hopf(&family, &hopf[0], &cycles)
         .unwrap()
         .special
@@ -109,7 +114,11 @@ fn the_period_doubling_curve_is_the_mathieu_tongue_and_meets_other_lines() {
     assert_eq!(curve.kind, BoundaryKind::PeriodDoubling);
     assert_eq!(curve.harmonics, Some(HARMONICS));
     for s in &seeds {
-        assert!(curve.passes(epsilon, s.lambda, 1e-6), "{:?}", curve.crossings);
+        assert!(
+            curve.passes(epsilon, s.lambda, 1e-6),
+            "{:?}",
+            curve.crossings
+        );
     }
     // Along it: the exact cycle's frequency, and a multiplier -1 of the
     // integrated monodromy.
@@ -130,7 +139,11 @@ fn the_period_doubling_curve_is_the_mathieu_tongue_and_meets_other_lines() {
         .filter(|t| t.kind == Codim2Kind::TurnSecond)
         .collect();
     assert_eq!(tips.len(), 1, "{tips:?}");
-    let lowest = curve.points.iter().map(|p| p.second).fold(f64::INFINITY, f64::min);
+    let lowest = curve
+        .points
+        .iter()
+        .map(|p| p.second)
+        .fold(f64::INFINITY, f64::min);
     assert!(tips[0].point.second <= lowest + 1e-9 && lowest < epsilon);
     // Lines the curve was not started from: their own period doublings lie on it.
     for line in lines {

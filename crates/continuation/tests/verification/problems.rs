@@ -181,7 +181,13 @@ impl FlutterMathieu {
         };
         let mut phi = [1.0, 0.0, 0.0, 1.0];
         solver
-            .integrate(&field, 0.0, &mut phi, 2.0 * PI / omega, &mut Dopri5Work::new(4))
+            .integrate(
+                &field,
+                0.0,
+                &mut phi,
+                2.0 * PI / omega,
+                &mut Dopri5Work::new(4),
+            )
             .ok()?;
         // Columns (x, v) of the two solutions started at (1, 0) and (0, 1).
         let monodromy = faer::mat![[phi[0], phi[2]], [phi[1], phi[3]]];
