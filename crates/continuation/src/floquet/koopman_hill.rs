@@ -74,95 +74,110 @@ pub enum KoopmanHillError {
     Eigen,
 }
 
-/// The `2 N` Floquet multipliers of the HB solution `q` (scaled coefficients of
-/// `hb`) at fundamental frequency `omega`, from the Hill matrix with
-/// `hill_harmonics` harmonics (at least those of `hb`), over at least `steps`
-/// sub-periods. The widened discretization is kept in `wide` between calls
-/// (built on the first, rebuilt only if its layout changes), as along a branch.
-pub(crate) fn koopman_hill_multipliers(
-    sys: &PolynomialSystem,
-    hb: &HarmonicBalance,
-    q: &[f64],
-    omega: f64,
-    hill_harmonics: usize,
-    steps: usize,
-    wide: &mut Option<HarmonicBalance>,
-) -> Result<Vec<c64>, KoopmanHillError> {
-    let monodromy = koopman_hill_monodromy(sys, hb, q, omega, hill_harmonics, steps, wide)?;
-    monodromy.eigenvalues().map_err(|_| KoopmanHillError::Eigen)
+/// One Koopman-Hill projection: the HB solution `q` (scaled coefficients of
+/// `hb`) at fundamental frequency `omega`, projected with the Hill matrix of
+/// `hill_harmonics` harmonics (at least those of `hb`) over at least `steps`
+/// sub-periods.
+pub(crate) struct Projection<'a> {
+    /// The system the HB solution solves.
+    pub sys: &'a PolynomialSystem,
+    /// The discretization of `q`.
+    pub hb: &'a HarmonicBalance,
+    /// The scaled coefficients of the solution.
+    pub q: &'a [f64],
+    /// Its fundamental frequency.
+    pub omega: f64,
+    /// Harmonics of the Hill matrix.
+    pub hill_harmonics: usize,
+    /// The fewest sub-periods.
+    pub steps: usize,
 }
 
-/// The monodromy matrix `Phi(T)` (state `(u, u')`, `2N x 2N`) as the product of
-/// the projections `C(tau_j) exp(H T / s) W` over `s` sub-periods, `s` at least
-/// `steps` and at least `||H T||_1` (see the module documentation).
-fn koopman_hill_monodromy(
-    sys: &PolynomialSystem,
-    hb: &HarmonicBalance,
-    q: &[f64],
-    omega: f64,
-    hill_harmonics: usize,
-    steps: usize,
-    wide: &mut Option<HarmonicBalance>,
-) -> Result<Mat<f64>, KoopmanHillError> {
-    let from = hb.layout();
-    let layout = Layout {
-        harmonics: hill_harmonics.max(from.harmonics),
-        ..from
-    };
-    let fits = |w: &HarmonicBalance| {
-        w.layout() == layout
-            && w.scale() == hb.scale()
-            && w.forcing_harmonic() == hb.forcing_harmonic()
-    };
-    if !wide.as_ref().is_some_and(fits) {
-        *wide = Some(
-            HarmonicBalance::new(layout.dofs, layout.harmonics, sys.degree(), hb.scale())
-                .with_forcing_harmonic(hb.forcing_harmonic()),
-        );
+impl Projection<'_> {
+    /// The `2 N` Floquet multipliers. The widened discretization is kept in
+    /// `wide` between calls (built on the first, rebuilt only if its layout
+    /// changes), as along a branch.
+    pub(crate) fn multipliers(
+        &self,
+        wide: &mut Option<HarmonicBalance>,
+    ) -> Result<Vec<c64>, KoopmanHillError> {
+        self.monodromy(wide)?
+            .eigenvalues()
+            .map_err(|_| KoopmanHillError::Eigen)
     }
-    let wide = wide.as_mut().expect("set above");
-    let q = repad(q, from, layout)?;
-    let m = layout.len();
-    let (mut r, mut jq, mut jw) = (vec![0.0; m], Mat::<f64>::zeros(m, m), vec![0.0; m]);
-    wide.residual_and_jacobian(sys, &q, omega, &mut r, jq.as_mut(), &mut jw);
-    let period = 2.0 * PI / omega;
-    let h = hill_matrix(sys, layout, &jq, omega, period)?;
-    // Sub-periods short enough for the Taylor series of the exponential's action.
-    let norm = norm_one(h.as_ref());
-    if !norm.is_finite() {
-        return Err(ExpmError::NotFinite.into());
-    }
-    let steps = steps.max(1).max(norm.ceil().min(MAX_STEPS) as usize);
-    let h = Mat::from_fn(h.nrows(), h.ncols(), |i, j| h[(i, j)] / steps as f64);
-    let (n, b) = (layout.dofs, layout.block());
-    let state = 2 * n;
-    // Component j of the state is p_j (j < n) or v_(j - n), at offset (j / n) m.
-    let base = |j: usize| (j / n) * m + (j % n) * b;
-    let w = Mat::from_fn(2 * m, state, |row, j| f64::from(row == base(j)));
-    let z = exp_times(h.as_ref(), w.as_ref())?;
-    let mut phi = Mat::<f64>::identity(state, state);
-    let mut trig = vec![0.0; b];
-    trig[0] = 1.0;
-    for step in 1..=steps {
-        // C(tau): the series' basis at tau, [1, cos tau, sin tau, .. sin N_H tau],
-        // by the angle-addition recurrence from one sine and cosine.
-        let (s1, c1) = (2.0 * PI * step as f64 / steps as f64).sin_cos();
-        let (mut sin, mut cos) = (s1, c1);
-        for k in 1..=layout.harmonics {
-            (trig[2 * k - 1], trig[2 * k]) = (cos, sin);
-            (sin, cos) = (sin * c1 + cos * s1, cos * c1 - sin * s1);
+
+    /// The monodromy matrix `Phi(T)` (state `(u, u')`, `2N x 2N`) as the product
+    /// of the projections `C(tau_j) exp(H T / s) W` over `s` sub-periods, `s` at
+    /// least `steps` and at least `||H T||_1` (see the module documentation).
+    fn monodromy(&self, wide: &mut Option<HarmonicBalance>) -> Result<Mat<f64>, KoopmanHillError> {
+        let Projection {
+            sys,
+            hb,
+            q,
+            omega,
+            hill_harmonics,
+            steps,
+        } = *self;
+        let from = hb.layout();
+        let layout = Layout {
+            harmonics: hill_harmonics.max(from.harmonics),
+            ..from
+        };
+        let fits = |w: &HarmonicBalance| {
+            w.layout() == layout
+                && w.scale() == hb.scale()
+                && w.forcing_harmonic() == hb.forcing_harmonic()
+        };
+        if !wide.as_ref().is_some_and(fits) {
+            *wide = Some(
+                HarmonicBalance::new(layout.dofs, layout.harmonics, sys.degree(), hb.scale())
+                    .with_forcing_harmonic(hb.forcing_harmonic()),
+            );
         }
-        let part = Mat::from_fn(state, state, |j, c| {
-            (0..b)
-                .map(|pos| trig[pos] * z[(base(j) + pos, c)])
-                .sum::<f64>()
-        });
-        phi = product(part.as_ref(), phi.as_ref());
-    }
-    if phi.col_iter().all(|c| c.iter().all(|v| v.is_finite())) {
-        Ok(phi)
-    } else {
-        Err(ExpmError::NotFinite.into())
+        let wide = wide.as_mut().expect("set above");
+        let q = repad(q, from, layout)?;
+        let m = layout.len();
+        let (mut r, mut jq, mut jw) = (vec![0.0; m], Mat::<f64>::zeros(m, m), vec![0.0; m]);
+        wide.residual_and_jacobian(sys, &q, omega, &mut r, jq.as_mut(), &mut jw);
+        let period = 2.0 * PI / omega;
+        let h = hill_matrix(sys, layout, &jq, omega, period)?;
+        // Sub-periods short enough for the Taylor series of the exponential's action.
+        let norm = norm_one(h.as_ref());
+        if !norm.is_finite() {
+            return Err(ExpmError::NotFinite.into());
+        }
+        let steps = steps.max(1).max(norm.ceil().min(MAX_STEPS) as usize);
+        let h = Mat::from_fn(h.nrows(), h.ncols(), |i, j| h[(i, j)] / steps as f64);
+        let (n, b) = (layout.dofs, layout.block());
+        let state = 2 * n;
+        // Component j of the state is p_j (j < n) or v_(j - n), at offset (j / n) m.
+        let base = |j: usize| (j / n) * m + (j % n) * b;
+        let w = Mat::from_fn(2 * m, state, |row, j| f64::from(row == base(j)));
+        let z = exp_times(h.as_ref(), w.as_ref())?;
+        let mut phi = Mat::<f64>::identity(state, state);
+        let mut trig = vec![0.0; b];
+        trig[0] = 1.0;
+        for step in 1..=steps {
+            // C(tau): the series' basis at tau, [1, cos tau, sin tau, .. sin N_H tau],
+            // by the angle-addition recurrence from one sine and cosine.
+            let (s1, c1) = (2.0 * PI * step as f64 / steps as f64).sin_cos();
+            let (mut sin, mut cos) = (s1, c1);
+            for k in 1..=layout.harmonics {
+                (trig[2 * k - 1], trig[2 * k]) = (cos, sin);
+                (sin, cos) = (sin * c1 + cos * s1, cos * c1 - sin * s1);
+            }
+            let part = Mat::from_fn(state, state, |j, c| {
+                (0..b)
+                    .map(|pos| trig[pos] * z[(base(j) + pos, c)])
+                    .sum::<f64>()
+            });
+            phi = product(part.as_ref(), phi.as_ref());
+        }
+        if phi.col_iter().all(|c| c.iter().all(|v| v.is_finite())) {
+            Ok(phi)
+        } else {
+            Err(ExpmError::NotFinite.into())
+        }
     }
 }
 

@@ -11,8 +11,8 @@ mod multipliers;
 mod orbit;
 
 pub use hill::{hill_multipliers, HillError};
-pub(crate) use koopman_hill::koopman_hill_multipliers;
 pub use koopman_hill::KoopmanHillError;
+pub(crate) use koopman_hill::Projection;
 pub(crate) use memo::FloquetMemo;
 pub use multipliers::{Crossing, Multipliers, Signature};
 pub use orbit::{collocated_multipliers, orbit_multipliers};

@@ -12,8 +12,7 @@ use crate::driver::{self, BranchEnd, Limits, Observer, Start};
 use crate::equilibrium::HopfPoint;
 use crate::family::SystemFamily;
 use crate::floquet::{
-    collocated_multipliers, hill_multipliers, koopman_hill_multipliers, orbit_multipliers,
-    Multipliers,
+    collocated_multipliers, hill_multipliers, orbit_multipliers, Multipliers, Projection,
 };
 use crate::hb::{HarmonicBalance, Part};
 use crate::integrate::{Dopri5, GaussLegendre};
@@ -200,15 +199,15 @@ pub(crate) fn evaluate<F: SystemFamily + ?Sized>(
             steps,
         } => {
             let (hb, memo) = problem.hb_and_floquet();
-            koopman_hill_multipliers(
-                &sys,
+            Projection {
+                sys: &sys,
                 hb,
                 q,
                 omega,
-                layout.harmonics + extra_harmonics,
+                hill_harmonics: layout.harmonics + extra_harmonics,
                 steps,
-                &mut memo.wide,
-            )?
+            }
+            .multipliers(&mut memo.wide)?
         }
     };
     let multipliers = match problem.frequency() {
