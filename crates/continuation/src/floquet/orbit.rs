@@ -36,8 +36,9 @@ struct AlongOrbit {
     series: Vec<f64>,
     /// `M^-1 C`, row-major.
     minv_c: Vec<f64>,
-    /// `M^-1 K_t(t)` at the last evaluation time.
-    scratch: RefCell<Vec<f64>>,
+    /// The last evaluation time and `M^-1 K_t` there: DOPRI5's sixth and seventh
+    /// stages both sit at the step's end, so the second finds it here.
+    last: RefCell<(f64, Vec<f64>)>,
 }
 
 impl AlongOrbit {
@@ -82,7 +83,7 @@ impl AlongOrbit {
             omega,
             series,
             minv_c: (0..n * n).map(|k| minv_c[(k / n, k % n)]).collect(),
-            scratch: RefCell::new(vec![0.0; n * n]),
+            last: RefCell::new((f64::NAN, vec![0.0; n * n])),
         })
     }
 
@@ -110,9 +111,13 @@ impl AlongOrbit {
     #[inline(always)]
     fn eval_dofs(&self, n: usize, t: f64, phi: &[f64], dphi: &mut [f64]) {
         let cols = 2 * n;
-        let mut b = self.scratch.borrow_mut();
+        let mut last = self.last.borrow_mut();
+        let (t_last, b) = &mut *last;
         let b = &mut b[..n * n];
-        self.stiffness_at(n * n, t, b);
+        if t != *t_last {
+            self.stiffness_at(n * n, t, b);
+            *t_last = t;
+        }
         let (top, bottom) = phi.split_at(n * cols);
         let (dtop, dbottom) = dphi.split_at_mut(n * cols);
         dtop.copy_from_slice(bottom);

@@ -418,29 +418,29 @@ impl Dopri5 {
         h: f64,
         w: &mut Dopri5Work,
     ) {
-        combine(&mut w.scratch, x, h, &[(A21, &w.k1)]);
+        combine(&mut w.scratch, x, h, [(A21, &w.k1)]);
         field.eval(t + C2 * h, &w.scratch, &mut w.k2);
-        combine(&mut w.scratch, x, h, &[(A31, &w.k1), (A32, &w.k2)]);
+        combine(&mut w.scratch, x, h, [(A31, &w.k1), (A32, &w.k2)]);
         field.eval(t + C3 * h, &w.scratch, &mut w.k3);
         combine(
             &mut w.scratch,
             x,
             h,
-            &[(A41, &w.k1), (A42, &w.k2), (A43, &w.k3)],
+            [(A41, &w.k1), (A42, &w.k2), (A43, &w.k3)],
         );
         field.eval(t + C4 * h, &w.scratch, &mut w.k4);
         combine(
             &mut w.scratch,
             x,
             h,
-            &[(A51, &w.k1), (A52, &w.k2), (A53, &w.k3), (A54, &w.k4)],
+            [(A51, &w.k1), (A52, &w.k2), (A53, &w.k3), (A54, &w.k4)],
         );
         field.eval(t + C5 * h, &w.scratch, &mut w.k5);
         combine(
             &mut w.scratch,
             x,
             h,
-            &[
+            [
                 (A61, &w.k1),
                 (A62, &w.k2),
                 (A63, &w.k3),
@@ -453,7 +453,7 @@ impl Dopri5 {
             &mut w.x_new,
             x,
             h,
-            &[
+            [
                 (A71, &w.k1),
                 (A73, &w.k3),
                 (A74, &w.k4),
@@ -467,18 +467,16 @@ impl Dopri5 {
     /// The RMS of the scaled local error estimate of the step just computed; NaN
     /// if the new state is not finite.
     fn error_norm(&self, x: &[f64], h: f64, w: &Dopri5Work) -> f64 {
+        if !w.x_new.iter().all(|v| v.is_finite()) {
+            return f64::NAN;
+        }
+        let stages = w.k1.iter().zip(&w.k3).zip(w.k4.iter().zip(&w.k5));
+        let last = w.k6.iter().zip(&w.k7);
         let mut sum = 0.0;
-        for (i, (&x0, &x1)) in x.iter().zip(&w.x_new).enumerate() {
-            if !x1.is_finite() {
-                return f64::NAN;
-            }
-            let err = h
-                * (E1 * w.k1[i]
-                    + E3 * w.k3[i]
-                    + E4 * w.k4[i]
-                    + E5 * w.k5[i]
-                    + E6 * w.k6[i]
-                    + E7 * w.k7[i]);
+        for ((&x0, &x1), (((k1, k3), (k4, k5)), (k6, k7))) in
+            x.iter().zip(&w.x_new).zip(stages.zip(last))
+        {
+            let err = h * (E1 * k1 + E3 * k3 + E4 * k4 + E5 * k5 + E6 * k6 + E7 * k7);
             let scaled = err / self.scale(x0, x1);
             sum += scaled * scaled;
         }
@@ -492,14 +490,18 @@ fn rms(values: impl Iterator<Item = f64>) -> f64 {
     (sum / n.max(1) as f64).sqrt()
 }
 
-/// `out = x + h sum_j a_j k_j`.
-fn combine(out: &mut [f64], x: &[f64], h: f64, terms: &[(f64, &[f64])]) {
-    out.copy_from_slice(x);
-    for &(a, k) in terms {
-        let ha = h * a;
-        for (o, &kj) in out.iter_mut().zip(k) {
-            *o += ha * kj;
+/// `out = x + h sum_j a_j k_j`, the terms added in order. One pass over the
+/// components with all `N` stages at once rather than a pass per stage.
+fn combine<const N: usize>(out: &mut [f64], x: &[f64], h: f64, terms: [(f64, &[f64]); N]) {
+    let n = out.len();
+    let ha = terms.map(|(a, _)| h * a);
+    let ks = terms.map(|(_, k)| &k[..n]);
+    for (i, (o, &xi)) in out.iter_mut().zip(&x[..n]).enumerate() {
+        let mut acc = xi;
+        for (&a, k) in ha.iter().zip(&ks) {
+            acc += a * k[i];
         }
+        *o = acc;
     }
 }
 
