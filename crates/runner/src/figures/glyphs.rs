@@ -6,7 +6,10 @@
 //! pixels are plotters' own: the same layout, kerning, rounding and blending
 //! (`plotters_backend::DrawingBackend::draw_text` and plotters' `ab_glyph`
 //! font, restated for the cache). Text in another font than the embedded one
-//! goes to plotters as before.
+//! goes to plotters as before. Single pixels (the glyphs' and those of
+//! plotters' polygon and circle rasterisers) are blended straight into the
+//! buffer by the bitmap backend's own rule, restated: through the backend each
+//! pixel cost a call and a colour in `f64` several times over (issue 13).
 
 use std::cell::RefCell;
 use std::collections::HashMap;
@@ -22,7 +25,8 @@ use plotters_backend::{
 
 use super::style;
 
-/// A glyph's pixels relative to the pen, with their coverage.
+/// A glyph's pixels relative to the pen, with their coverage (none of zero
+/// coverage: plotters leaves those pixels as they are).
 type Coverage = Vec<(i32, i32, f32)>;
 
 thread_local! {
@@ -44,26 +48,80 @@ fn rasterise(font: &PxScaleFont<&FontRef>, c: char, size: f32) -> Coverage {
     };
     let y_shift = (size / 2.0 + q.px_bounds().min.y) as i32;
     let mut pixels = Vec::new();
-    q.draw(|x, y, a| pixels.push((x as i32, y as i32 + y_shift, a)));
+    q.draw(|x, y, a| {
+        if a > 0.0 {
+            pixels.push((x as i32, y as i32 + y_shift, a));
+        }
+    });
     pixels
 }
 
-/// plotters' bitmap backend with cached glyphs.
-pub struct Raster<'a>(pub BitMapBackend<'a>);
+/// plotters' bitmap backend with cached glyphs, over an RGB buffer of the
+/// figure's size. Single pixels (text, polygon edges, circles) are blended
+/// into the buffer here, by plotters' own rule; lines, rectangles and bitmaps
+/// go to a [`BitMapBackend`] over the same buffer.
+pub struct Raster<'a> {
+    rgb: &'a mut [u8],
+    size: (u32, u32),
+}
+
+/// The error of plotters' bitmap backend.
+type BitmapError = <BitMapBackend<'static> as DrawingBackend>::ErrorType;
+
+impl<'a> Raster<'a> {
+    /// A raster of `size` pixels drawing into `rgb` (three bytes a pixel; a
+    /// buffer too small is reported by the first drawing call).
+    pub fn new(rgb: &'a mut [u8], size: (u32, u32)) -> Self {
+        Self { rgb, size }
+    }
+
+    /// plotters' bitmap backend over the buffer, for one drawing call.
+    fn bitmap(&mut self) -> Result<BitMapBackend<'_>, DrawingErrorKind<BitmapError>> {
+        BitMapBackend::with_buffer_and_format(self.rgb, self.size)
+            .map_err(DrawingErrorKind::DrawingError)
+    }
+
+    /// Pixel `(x, y)`, inside the figure, blended towards `rgb` by `alpha`:
+    /// plotters' `PixelFormat::draw_pixel` for RGB (opaque from 255/256 on,
+    /// else each channel moved by `floor(256 alpha) / 256` of the way).
+    fn blend(&mut self, (x, y): BackendCoord, (r, g, b): (u8, u8, u8), alpha: f64) {
+        let base = (y as usize * self.size.0 as usize + x as usize) * 3;
+        let Some(pixel) = self.rgb.get_mut(base..base + 3) else {
+            return;
+        };
+        if alpha >= 1.0 - 1.0 / 256.0 {
+            pixel.copy_from_slice(&[r, g, b]);
+        } else if alpha > 0.0 {
+            let a = (alpha * 256.0).floor() as u64;
+            for (old, new) in pixel.iter_mut().zip([r, g, b]) {
+                if new > *old {
+                    *old += (u64::from(new - *old) * a / 256) as u8;
+                } else {
+                    *old -= (u64::from(*old - new) * a / 256) as u8;
+                }
+            }
+        }
+    }
+
+    /// Whether `(x, y)` is a pixel of the figure.
+    fn inside(&self, (x, y): BackendCoord) -> bool {
+        x >= 0 && y >= 0 && (x as u32) < self.size.0 && (y as u32) < self.size.1
+    }
+}
 
 impl DrawingBackend for Raster<'_> {
-    type ErrorType = <BitMapBackend<'static> as DrawingBackend>::ErrorType;
+    type ErrorType = BitmapError;
 
     fn get_size(&self) -> (u32, u32) {
-        self.0.get_size()
+        self.size
     }
 
     fn ensure_prepared(&mut self) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
-        self.0.ensure_prepared()
+        self.bitmap()?.ensure_prepared()
     }
 
     fn present(&mut self) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
-        self.0.present()
+        self.bitmap()?.present()
     }
 
     fn draw_pixel(
@@ -71,7 +129,10 @@ impl DrawingBackend for Raster<'_> {
         point: BackendCoord,
         color: BackendColor,
     ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
-        self.0.draw_pixel(point, color)
+        if self.inside(point) {
+            self.blend(point, color.rgb, color.alpha);
+        }
+        Ok(())
     }
 
     fn draw_line<S: BackendStyle>(
@@ -80,7 +141,7 @@ impl DrawingBackend for Raster<'_> {
         to: BackendCoord,
         style: &S,
     ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
-        self.0.draw_line(from, to, style)
+        self.bitmap()?.draw_line(from, to, style)
     }
 
     fn draw_rect<S: BackendStyle>(
@@ -90,7 +151,8 @@ impl DrawingBackend for Raster<'_> {
         style: &S,
         fill: bool,
     ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
-        self.0.draw_rect(upper_left, bottom_right, style, fill)
+        self.bitmap()?
+            .draw_rect(upper_left, bottom_right, style, fill)
     }
 
     fn blit_bitmap(
@@ -99,7 +161,7 @@ impl DrawingBackend for Raster<'_> {
         size: (u32, u32),
         src: &[u8],
     ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
-        self.0.blit_bitmap(pos, size, src)
+        self.bitmap()?.blit_bitmap(pos, size, src)
     }
 
     fn draw_text<TStyle: BackendTextStyle>(
@@ -111,7 +173,7 @@ impl DrawingBackend for Raster<'_> {
         let embedded =
             style.family().as_str() == style::FAMILY && matches!(style.style(), FontStyle::Normal);
         let Some(font) = font().filter(|_| embedded) else {
-            return self.0.draw_text(text, style, pos);
+            return self.bitmap()?.draw_text(text, style, pos);
         };
         let color = style.color();
         if color.alpha == 0.0 {
@@ -131,7 +193,6 @@ impl DrawingBackend for Raster<'_> {
             VPos::Bottom => -(max_y - min_y),
         };
         let trans = style.transform();
-        let (w, h) = self.get_size();
         let size = style.size() as f32;
         let scaled = font.as_scaled(size);
         GLYPHS.with_borrow_mut(|glyphs| {
@@ -148,29 +209,38 @@ impl DrawingBackend for Raster<'_> {
                 let shift = pen as i32;
                 for &(x, y, a) in pixels.iter() {
                     let (x, y) = trans.transform(x + shift + dx - min_x, y + dy - min_y);
-                    let (x, y) = (pos.0 + x, pos.1 + y);
-                    if x >= 0 && x < w as i32 && y >= 0 && y < h as i32 {
-                        self.0.draw_pixel((x, y), color.mix(f64::from(a)))?;
+                    let at = (pos.0 + x, pos.1 + y);
+                    if self.inside(at) {
+                        self.blend(at, color.rgb, color.alpha * f64::from(a));
                     }
                 }
                 pen += scaled.h_advance(scaled.glyph_id(c));
             }
-            Ok(())
-        })
+        });
+        Ok(())
     }
 }
 
 #[cfg(test)]
 mod tests {
-    use plotters::prelude::{BitMapBackend, IntoDrawingArea};
+    use plotters::prelude::{BitMapBackend, Circle, IntoDrawingArea, PathElement};
     use plotters::style::text_anchor::{HPos, Pos, VPos};
-    use plotters::style::{FontTransform, IntoTextStyle, RGBColor};
+    use plotters::style::{Color, FontTransform, IntoTextStyle, RGBColor};
 
     use super::*;
 
-    /// Labels as the figures draw them, in every anchor, turned and not.
+    /// Labels as the figures draw them, in every anchor, turned and not, over
+    /// a thick curve and circles (pixels of plotters' rasterisers), opaque
+    /// and translucent.
     fn draw(area: &plotters::prelude::DrawingArea<impl DrawingBackend, plotters::coord::Shift>) {
         let colour = RGBColor(20, 60, 150);
+        let curve = vec![(-20, 10), (300, 200), (480, 20), (520, 90)];
+        area.draw(&PathElement::new(curve, colour.stroke_width(3)))
+            .unwrap();
+        area.draw(&Circle::new((250, 130), 12, colour.mix(0.5).filled()))
+            .unwrap();
+        area.draw(&Circle::new((255, 125), 20, style::BLACK.stroke_width(2)))
+            .unwrap();
         let anchors = [
             (HPos::Left, VPos::Top),
             (HPos::Center, VPos::Center),
@@ -192,7 +262,7 @@ mod tests {
     }
 
     #[test]
-    fn text_from_cached_glyphs_has_plotters_own_pixels() {
+    fn text_and_shapes_have_plotters_own_pixels() {
         style::fonts().unwrap();
         let (w, h) = (500u32, 260u32);
         let mut direct = vec![255u8; (w * h * 3) as usize];
@@ -201,10 +271,13 @@ mod tests {
         // Twice: the second time every glyph comes from the cache.
         for _ in 0..2 {
             cached.fill(255);
-            draw(&Raster(BitMapBackend::with_buffer(&mut cached, (w, h))).into_drawing_area());
+            draw(&Raster::new(&mut cached, (w, h)).into_drawing_area());
         }
         let ink = direct.iter().filter(|&&b| b != 255).count();
         assert!(ink > 2000, "only {ink} bytes drawn");
-        assert!(direct == cached, "cached glyphs drew other pixels");
+        assert!(
+            direct == cached,
+            "the raster drew other pixels than plotters"
+        );
     }
 }

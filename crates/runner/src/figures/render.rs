@@ -6,7 +6,7 @@ use std::cell::RefCell;
 use std::path::Path;
 
 use plotters::coord::Shift;
-use plotters::prelude::{BitMapBackend, DrawingArea, DrawingAreaErrorKind, DrawingBackend};
+use plotters::prelude::{DrawingArea, DrawingAreaErrorKind, DrawingBackend};
 use plotters::prelude::{IntoDrawingArea, SVGBackend};
 
 use super::encode;
@@ -81,12 +81,7 @@ pub fn render(dir: &Path, figure: &impl Figure) -> Result<[String; 2], FigureErr
     let png = RASTER.with_borrow_mut(|rgb| {
         rgb.clear();
         rgb.resize(w as usize * h as usize * 3, 255);
-        draw_on(
-            figure,
-            Raster(BitMapBackend::with_buffer(rgb, (w, h))),
-            true,
-        )
-        .map_err(failed)?;
+        draw_on(figure, Raster::new(rgb, (w, h)), true).map_err(failed)?;
         encode::png(rgb, w, h).map_err(|e| FigureError::Draw {
             figure: name.clone(),
             message: format!("PNG encoding: {e}"),
