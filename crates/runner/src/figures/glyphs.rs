@@ -235,12 +235,16 @@ mod tests {
     fn draw(area: &plotters::prelude::DrawingArea<impl DrawingBackend, plotters::coord::Shift>) {
         let colour = RGBColor(20, 60, 150);
         let curve = vec![(-20, 10), (300, 200), (480, 20), (520, 90)];
-        area.draw(&PathElement::new(curve, colour.stroke_width(3)))
+        area.draw(&PathElement::new(curve, Color::stroke_width(&colour, 3)))
             .unwrap();
         area.draw(&Circle::new((250, 130), 12, colour.mix(0.5).filled()))
             .unwrap();
-        area.draw(&Circle::new((255, 125), 20, style::BLACK.stroke_width(2)))
-            .unwrap();
+        area.draw(&Circle::new(
+            (255, 125),
+            20,
+            Color::stroke_width(&style::BLACK, 2),
+        ))
+        .unwrap();
         let anchors = [
             (HPos::Left, VPos::Top),
             (HPos::Center, VPos::Center),
