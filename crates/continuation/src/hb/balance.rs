@@ -1,11 +1,12 @@
 //! The harmonic-balance residual of a polynomial system and its analytic Jacobian.
 
-use std::f64::consts::PI;
+use std::sync::OnceLock;
 
 use faer::MatMut;
 
 use super::aft::Grid;
 use super::layout::{Layout, Part};
+use super::phases::{displacement, harmonics, PhaseTable};
 use crate::polynomial::{PolynomialSystem, MAX_DOFS};
 
 /// Harmonic balance of a [`PolynomialSystem`] with `n` harmonics, scaled.
@@ -34,6 +35,9 @@ pub struct HarmonicBalance {
     df: Vec<f64>,
     /// Fourier coefficients of one Jacobian entry `dN_il/du_l` up to harmonic 2n.
     wide: Vec<f64>,
+    /// The harmonics at the phases [`HarmonicBalance::radii_and_biases`] samples,
+    /// for the first resolution asked (every branch point asks the same).
+    phases: OnceLock<PhaseTable>,
 }
 
 impl HarmonicBalance {
@@ -50,6 +54,7 @@ impl HarmonicBalance {
             f: vec![0.0; s * dofs],
             df: vec![0.0; s * dofs * dofs],
             wide: vec![0.0; 4 * harmonics + 1],
+            phases: OnceLock::new(),
             grid,
         }
     }
@@ -232,20 +237,16 @@ impl HarmonicBalance {
     /// Displacement and velocity (physical, unscaled) at time `t` of the solution
     /// with scaled coefficients `q` and frequency `omega`.
     pub fn state_at(&self, q: &[f64], omega: f64, t: f64, x: &mut [f64]) {
-        let (n, b) = (self.layout.dofs, self.grid.block);
+        let (n, b, nh) = (self.layout.dofs, self.grid.block, self.layout.harmonics);
         let (s1, c1) = (omega * t).sin_cos();
         for i in 0..n {
             let qi = &q[i * b..(i + 1) * b];
-            let (mut u, mut v) = (qi[0], 0.0);
-            // cos k wt, sin k wt by the angle-addition recurrence from k = 1.
-            let (mut s, mut c) = (s1, c1);
-            for h in 1..=self.layout.harmonics {
+            let mut v = 0.0;
+            for (h, (s, c)) in (1..=nh).zip(harmonics(s1, c1, nh)) {
                 let kw = h as f64 * omega;
-                u += qi[2 * h - 1] * c + qi[2 * h] * s;
                 v += kw * (qi[2 * h] * c - qi[2 * h - 1] * s);
-                (s, c) = (s * c1 + c * s1, c * c1 - s * s1);
             }
-            x[i] = self.scale * u;
+            x[i] = self.scale * displacement(qi, harmonics(s1, c1, nh));
             x[n + i] = self.scale * v;
         }
     }
@@ -256,26 +257,34 @@ impl HarmonicBalance {
     /// samples (the samples alone are off by up to `1 - cos(pi / resolution)` of
     /// the radius, 7.5e-5 for 256 samples).
     pub fn radii_and_biases(&self, q: &[f64], resolution: usize) -> (Vec<f64>, Vec<f64>) {
-        let n = self.layout.dofs;
-        let step = 2.0 * PI / resolution as f64;
+        let (n, b, nh) = (self.layout.dofs, self.grid.block, self.layout.harmonics);
+        let step = PhaseTable::step(resolution);
+        let local;
+        let table = match self.phases.get_or_init(|| PhaseTable::new(resolution, nh)) {
+            kept if kept.resolution() == resolution => kept,
+            _ => {
+                local = PhaseTable::new(resolution, nh);
+                &local
+            }
+        };
         let (mut lo, mut hi) = (
             vec![(f64::INFINITY, 0.0); n],
             vec![(f64::NEG_INFINITY, 0.0); n],
         );
-        let mut x = vec![0.0; 2 * n];
         for j in 0..resolution {
             // Phase only matters, so sample with unit frequency over 2 pi.
             let phase = step * j as f64;
-            self.state_at(q, 1.0, phase, &mut x);
             for i in 0..n {
-                if x[i] < lo[i].0 {
-                    lo[i] = (x[i], phase);
+                let u = self.scale * displacement(&q[i * b..(i + 1) * b], table.at(j));
+                if u < lo[i].0 {
+                    lo[i] = (u, phase);
                 }
-                if x[i] > hi[i].0 {
-                    hi[i] = (x[i], phase);
+                if u > hi[i].0 {
+                    hi[i] = (u, phase);
                 }
             }
         }
+        let mut x = vec![0.0; 2 * n];
         for i in 0..n {
             lo[i].0 = lo[i].0.min(self.extremum(q, i, lo[i].1, step, &mut x));
             hi[i].0 = hi[i].0.max(self.extremum(q, i, hi[i].1, step, &mut x));
@@ -338,6 +347,8 @@ impl HarmonicBalance {
 
 #[cfg(test)]
 mod tests {
+    use std::f64::consts::PI;
+
     use super::*;
     use crate::polynomial::Monomial;
 

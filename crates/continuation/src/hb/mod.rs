@@ -10,6 +10,7 @@
 mod aft;
 mod balance;
 mod layout;
+mod phases;
 
 pub use balance::HarmonicBalance;
 pub use layout::{Layout, Part};
