@@ -94,7 +94,8 @@ pub struct EquilibriumBranch {
 /// The corrector's residuals and Jacobians take the family's
 /// [`SystemFamily::statics`], the evaluation of a point its whole system: some
 /// twelve static systems a point (three a Newton step, for the parameter
-/// derivative) and one whole one.
+/// derivative), one kept system updated in place
+/// ([`SystemFamily::update_statics`]), and one whole one.
 struct StaticProblem<'a, F: SystemFamily + ?Sized> {
     family: &'a F,
     dofs: usize,
@@ -109,10 +110,10 @@ struct StaticProblem<'a, F: SystemFamily + ?Sized> {
 }
 
 impl<F: SystemFamily + ?Sized> StaticProblem<'_, F> {
-    /// The static system at `lambda`, kept or new; give it back to `self.statics`.
+    /// The static system at `lambda`, kept, updated or new; give it back to
+    /// `self.statics`.
     fn take_statics(&mut self, lambda: f64) -> Result<PolynomialSystem, ProblemError> {
-        let family = self.family;
-        self.statics.take_with(lambda, |l| family.statics(l))
+        self.statics.take_statics(self.family, lambda)
     }
 
     /// The scaled residual of `sys` at the scaled unknowns `x` (leaves `u = scale x`).

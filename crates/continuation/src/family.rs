@@ -31,6 +31,17 @@ pub trait SystemFamily: Sync {
     fn statics(&self, lambda: f64) -> Result<PolynomialSystem, FamilyError> {
         self.system(lambda)
     }
+
+    /// Turns `sys`, a system of [`SystemFamily::statics`] at another parameter,
+    /// into the statics at `lambda`: the same system as `statics(lambda)` in its
+    /// static part, bit for bit. A model whose statics change with the parameter
+    /// in numbers only sets them in place
+    /// ([`PolynomialSystem::set_statics`]) and saves the allocations of a new
+    /// system at each of the corrector's parameter values. By default a new one.
+    fn update_statics(&self, lambda: f64, sys: &mut PolynomialSystem) -> Result<(), FamilyError> {
+        *sys = self.statics(lambda)?;
+        Ok(())
+    }
 }
 
 impl<F: Fn(f64) -> Result<PolynomialSystem, FamilyError> + Sync> SystemFamily for F {

@@ -5,7 +5,7 @@
 //! fixed point).
 
 use crate::arclength::ProblemError;
-use crate::family::{FamilyError, SystemFamily};
+use crate::family::SystemFamily;
 use crate::polynomial::PolynomialSystem;
 
 /// The last system built, with its parameter.
@@ -20,19 +20,28 @@ impl LastSystem {
         family: &F,
         lambda: f64,
     ) -> Result<PolynomialSystem, ProblemError> {
-        self.take_with(lambda, |l| family.system(l))
+        match self.0.take() {
+            Some((at, sys)) if at.to_bits() == lambda.to_bits() => Ok(sys),
+            _ => Ok(family.system(lambda)?),
+        }
     }
 
-    /// [`LastSystem::take`] with `build` in place of the family's `system`
-    /// (e.g. its [`SystemFamily::statics`]); a cache holds one kind of system.
-    pub(crate) fn take_with(
+    /// The [`SystemFamily::statics`] of `family` at `lambda`: the kept one if it
+    /// is at exactly this parameter, else the kept one updated in place
+    /// ([`SystemFamily::update_statics`]), else a new one; a cache holds one kind
+    /// of system. Give it back with [`LastSystem::keep`].
+    pub(crate) fn take_statics<F: SystemFamily + ?Sized>(
         &mut self,
+        family: &F,
         lambda: f64,
-        build: impl FnOnce(f64) -> Result<PolynomialSystem, FamilyError>,
     ) -> Result<PolynomialSystem, ProblemError> {
         match self.0.take() {
             Some((at, sys)) if at.to_bits() == lambda.to_bits() => Ok(sys),
-            _ => Ok(build(lambda)?),
+            Some((_, mut sys)) => {
+                family.update_statics(lambda, &mut sys)?;
+                Ok(sys)
+            }
+            None => Ok(family.statics(lambda)?),
         }
     }
 

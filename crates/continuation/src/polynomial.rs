@@ -169,6 +169,61 @@ impl PolynomialSystem {
         )
     }
 
+    /// Sets the static part of this system in place: the stiffness `K`
+    /// (row-major `N x N`), the coefficients of its nonlinear terms (in the order
+    /// of [`PolynomialSystem::terms`], their powers kept) and the load `f0`. The
+    /// result is, bit for bit, the system built anew with these numbers, without
+    /// its allocations: what an equilibrium corrector needs at each new parameter
+    /// value (see [`crate::family::SystemFamily::update_statics`]). `M^-1 K` is
+    /// recomputed when the system has a first-order form.
+    ///
+    /// Fails, leaving the system as it was, when a size does not match.
+    pub fn set_statics(
+        &mut self,
+        stiffness: &[f64],
+        coefficients: &[f64],
+        load: &[f64],
+    ) -> Result<(), PolynomialError> {
+        let n = self.dofs();
+        let sizes = [
+            ("stiffness", stiffness.len(), n * n),
+            ("coefficients", coefficients.len(), self.terms.len()),
+            ("load", load.len(), n),
+        ];
+        for (what, got, expected) in sizes {
+            if got != expected {
+                return Err(PolynomialError::Size {
+                    what,
+                    got,
+                    expected,
+                });
+            }
+        }
+        for (k, &v) in stiffness.iter().enumerate() {
+            self.stiffness[(k / n, k % n)] = v;
+        }
+        self.load.copy_from_slice(load);
+        let mut jacobian = self.jacobian_terms.iter_mut();
+        for ((m, force), &c) in self
+            .terms
+            .iter_mut()
+            .zip(&mut self.force_terms)
+            .zip(coefficients)
+        {
+            m.coefficient = c;
+            force.coefficient = c;
+            for &p in m.powers.iter().filter(|&&p| p > 0) {
+                if let Some(d) = jacobian.next() {
+                    d.coefficient = c * f64::from(p);
+                }
+            }
+        }
+        if self.inverted.is_some() {
+            self.inverted = Inverted::of(&self.mass, &self.damping, &self.stiffness);
+        }
+        Ok(())
+    }
+
     /// The system with its sizes checked and its monomials compiled, not yet
     /// inverted.
     fn compiled(
@@ -491,5 +546,51 @@ impl Jacobian for FirstOrder<'_> {
                 jac[(n + i) * dim + n + j] = -self.minv_c[i * n + j];
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn duffing_pair(k: f64, c: f64, f0: f64) -> PolynomialSystem {
+        PolynomialSystem::new(
+            faer::mat![[2.0, 0.1], [0.1, 1.0]],
+            faer::mat![[0.1, 0.0], [0.0, 0.2]],
+            faer::mat![[k, -0.5], [-0.5, 2.0 * k]],
+            vec![
+                Monomial {
+                    equation: 0,
+                    coefficient: c,
+                    powers: vec![3, 0],
+                },
+                Monomial {
+                    equation: 1,
+                    coefficient: -c,
+                    powers: vec![1, 2],
+                },
+            ],
+            vec![f0, -f0],
+            vec![0.3, 0.0],
+            1.2,
+        )
+        .unwrap()
+    }
+
+    /// Static parts set in place are the system built anew with those numbers,
+    /// compiled terms and `M^-1 K` included; a wrong size changes nothing.
+    #[test]
+    fn set_statics_is_the_system_built_anew() {
+        let mut sys = duffing_pair(1.0, 0.5, 0.25);
+        sys.set_statics(&[3.0, -0.5, -0.5, 6.0], &[-0.75, 0.75], &[1.5, -1.5])
+            .unwrap();
+        assert_eq!(
+            format!("{sys:?}"),
+            format!("{:?}", duffing_pair(3.0, -0.75, 1.5))
+        );
+        let before = format!("{sys:?}");
+        assert!(sys.set_statics(&[1.0; 4], &[1.0], &[0.0; 2]).is_err());
+        assert!(sys.set_statics(&[1.0; 3], &[1.0; 2], &[0.0; 2]).is_err());
+        assert_eq!(format!("{sys:?}"), before);
     }
 }

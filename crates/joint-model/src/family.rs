@@ -220,6 +220,22 @@ impl SystemFamily for JointFamily {
             message: e.to_string(),
         })
     }
+
+    /// The absolute statics set in place ([`motion::set_absolute_statics`]);
+    /// the relative system's built anew.
+    fn update_statics(&self, lambda: f64, sys: &mut PolynomialSystem) -> Result<(), FamilyError> {
+        match self.coordinates {
+            Coordinates::Absolute => motion::set_absolute_statics(&self.params(lambda), sys)
+                .map_err(|e| FamilyError {
+                    lambda,
+                    message: e.to_string(),
+                }),
+            Coordinates::Relative => {
+                *sys = self.statics(lambda)?;
+                Ok(())
+            }
+        }
+    }
 }
 
 /// The 2-DOF traveling joint with two parameters varied: the plane in which a

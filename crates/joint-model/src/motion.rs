@@ -32,26 +32,29 @@ fn dense<R: Dim, C: Dim, S: RawStorage<f64, R, C>>(m: &Matrix<f64, R, C, S>) -> 
 }
 
 /// The contact-layer cubic terms `S (5 z1^3 + 5 z1 z2^2)` and
-/// `S (5 z1^2 z2 + z2^3)` of (29), padded to `dofs` coordinates.
+/// `S (5 z1^2 z2 + z2^3)` of (29): equation, coefficient over `S`, powers.
+const CONTACT_CUBIC: [(usize, f64, [u8; 2]); 4] = [
+    (0, 5.0, [3, 0]),
+    (0, 5.0, [1, 2]),
+    (1, 5.0, [2, 1]),
+    (1, 1.0, [0, 3]),
+];
+
+/// [`CONTACT_CUBIC`] at contact stiffness `s`, padded to `dofs` coordinates.
 fn contact_cubic(s: f64, dofs: usize) -> Vec<Monomial> {
     let pad = |p: [u8; 2]| {
         let mut v = vec![0; dofs];
         v[..2].copy_from_slice(&p);
         v
     };
-    [
-        (0, 5.0, [3, 0]),
-        (0, 5.0, [1, 2]),
-        (1, 5.0, [2, 1]),
-        (1, 1.0, [0, 3]),
-    ]
-    .into_iter()
-    .map(|(eq, c, p)| Monomial {
-        equation: eq,
-        coefficient: s * c,
-        powers: pad(p),
-    })
-    .collect()
+    CONTACT_CUBIC
+        .into_iter()
+        .map(|(eq, c, p)| Monomial {
+            equation: eq,
+            coefficient: s * c,
+            powers: pad(p),
+        })
+        .collect()
 }
 
 /// The 2-DOF system (29) in absolute coordinates `z = (z1, z2)`:
@@ -64,9 +67,9 @@ pub fn absolute(p: &NormalizedParams) -> Result<PolynomialSystem, ModelError> {
     PolynomialSystem::new(
         dense(&lin.mass),
         dense(&lin.damping),
-        k_in,
+        dense2(k_in),
         contact_cubic(p.stiffness, 2),
-        load,
+        load.to_vec(),
         vec![-f[0] * p.eps, -f[1] * p.eps],
         p.omega,
     )
@@ -80,16 +83,40 @@ pub fn absolute(p: &NormalizedParams) -> Result<PolynomialSystem, ModelError> {
 pub fn absolute_statics(p: &NormalizedParams) -> Result<PolynomialSystem, ModelError> {
     p.validate()?;
     let (k_in, load) = absolute_statics_parts(p);
-    PolynomialSystem::statics(k_in, contact_cubic(p.stiffness, 2), load).map_err(polynomial_error)
+    PolynomialSystem::statics(dense2(k_in), contact_cubic(p.stiffness, 2), load.to_vec())
+        .map_err(polynomial_error)
 }
 
-/// The stiffness K_in and the load `-Q (fy, fa) ro` of (29).
-fn absolute_statics_parts(p: &NormalizedParams) -> (Mat<f64>, Vec<f64>) {
+/// Sets `sys`, a system of [`absolute_statics`] (at other parameters), to
+/// `absolute_statics(p)` in place, bit for bit: K_in, the contact cubic's
+/// coefficients and the load are all that change. `p` is validated as
+/// [`absolute`] does; a system of another shape is built anew.
+pub fn set_absolute_statics(
+    p: &NormalizedParams,
+    sys: &mut PolynomialSystem,
+) -> Result<(), ModelError> {
+    p.validate()?;
+    let (stiffness, load) = absolute_statics_parts(p);
+    let coefficients = CONTACT_CUBIC.map(|(_, c, _)| p.stiffness * c);
+    if sys.set_statics(&stiffness, &coefficients, &load).is_err() {
+        *sys = absolute_statics(p)?;
+    }
+    Ok(())
+}
+
+/// The stiffness K_in (row-major) and the load `-Q (fy, fa) ro` of (29).
+fn absolute_statics_parts(p: &NormalizedParams) -> ([f64; 4], [f64; 2]) {
     let f = [p.q * p.fy, p.q * p.fa()];
+    let k = crate::stiffness::cutting(p);
     (
-        dense(&crate::stiffness::cutting(p)),
-        vec![-f[0] * p.ro, -f[1] * p.ro],
+        [k[(0, 0)], k[(0, 1)], k[(1, 0)], k[(1, 1)]],
+        [-f[0] * p.ro, -f[1] * p.ro],
     )
+}
+
+/// A row-major 2 x 2 matrix as `continuation` takes it.
+fn dense2(k: [f64; 4]) -> Mat<f64> {
+    Mat::from_fn(2, 2, |i, j| k[2 * i + j])
 }
 
 /// The 2-DOF system (32) in relative coordinates `u = z - z~` about the fixed point:
@@ -280,6 +307,28 @@ mod tests {
         assert!(r.iter().all(|v| v.abs() < 1e-12 * scale), "{r:?}");
         p3.cs = 0.0;
         assert!(three_dof(&p3).is_err());
+    }
+
+    /// The statics set in place from a system at other parameters are the
+    /// statics built anew, bit for bit, for every parameter varied (sigma moves
+    /// the contact cubic's coefficients too); bad parameters are refused.
+    #[test]
+    fn absolute_statics_set_in_place_are_the_new_ones() {
+        use crate::family::Parameter;
+        let base = reference().with_tool(-1.8, 2.0);
+        for parameter in Parameter::ALL {
+            let mut sys = absolute_statics(&base).unwrap();
+            for scale in [1.1, 0.7, 1.3] {
+                let p = parameter.set(base, parameter.get(&base) * scale + 0.01);
+                set_absolute_statics(&p, &mut sys).unwrap();
+                let fresh = absolute_statics(&p).unwrap();
+                assert_eq!(format!("{sys:?}"), format!("{fresh:?}"), "{parameter}");
+            }
+        }
+        let mut bad = reference();
+        bad.m1 = -1.0;
+        let mut sys = absolute_statics(&base).unwrap();
+        assert!(set_absolute_statics(&bad, &mut sys).is_err());
     }
 
     /// The equilibrium corrector's static system gives the whole system's

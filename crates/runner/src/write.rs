@@ -2,6 +2,7 @@
 //! into a run's staging folder (see [`crate::folder`]: readers never see it until
 //! it is complete).
 
+use std::fmt::{self, Write as _};
 use std::fs::File;
 use std::io::{self, BufWriter, Write};
 use std::path::Path;
@@ -10,34 +11,47 @@ use serde::Serialize;
 
 use crate::tables::{Cell, Table};
 
-/// A number as written: shortest round-trip digits, in exponent form outside
-/// `[1e-4, 1e9)`.
-fn number(v: f64) -> String {
+/// Appends a number as written: shortest round-trip digits, in exponent form
+/// outside `[1e-4, 1e9)`.
+fn number(v: f64, out: &mut String) -> fmt::Result {
     if v == 0.0 || !v.is_finite() || (1e-4..1e9).contains(&v.abs()) {
-        format!("{v}")
+        write!(out, "{v}")
     } else {
-        format!("{v:e}")
+        write!(out, "{v:e}")
     }
 }
 
-fn format(cell: &Cell) -> String {
+/// Appends the text of `cell` to `out` (one buffer for every cell of a table:
+/// no allocation per value).
+fn format(cell: &Cell, out: &mut String) -> fmt::Result {
     match cell {
-        Cell::Int(i) => i.to_string(),
-        Cell::Float(v) => number(*v),
-        Cell::Bool(b) => b.to_string(),
-        Cell::Text(s) => s.clone(),
-        Cell::Empty => String::new(),
-        Cell::Polar(values) => values
-            .iter()
-            .map(|(m, a)| format!("{}@{}", number(*m), number(*a)))
-            .collect::<Vec<_>>()
-            .join(" "),
-        Cell::Details(pairs) => pairs
-            .iter()
-            .map(|(k, v)| format!("{k}={}", format(v)))
-            .collect::<Vec<_>>()
-            .join("; "),
+        Cell::Int(i) => write!(out, "{i}")?,
+        Cell::Float(v) => number(*v, out)?,
+        Cell::Bool(b) => write!(out, "{b}")?,
+        Cell::Text(s) => out.push_str(s),
+        Cell::Empty => {}
+        Cell::Polar(values) => {
+            for (k, (m, a)) in values.iter().enumerate() {
+                if k > 0 {
+                    out.push(' ');
+                }
+                number(*m, out)?;
+                out.push('@');
+                number(*a, out)?;
+            }
+        }
+        Cell::Details(pairs) => {
+            for (k, (key, v)) in pairs.iter().enumerate() {
+                if k > 0 {
+                    out.push_str("; ");
+                }
+                out.push_str(key);
+                out.push('=');
+                format(v, out)?;
+            }
+        }
     }
+    Ok(())
 }
 
 /// Writes `dir/name` (inside a staging folder, so no one reads it half-written).
@@ -56,8 +70,14 @@ fn file(
 /// of its tasks in task order, since every record is formatted on its own.
 pub fn rows(rows: &[Vec<Cell>]) -> io::Result<Vec<u8>> {
     let mut csv = csv::Writer::from_writer(Vec::new());
+    let mut field = String::new();
     for row in rows {
-        csv.write_record(row.iter().map(format))?;
+        for cell in row {
+            field.clear();
+            format(cell, &mut field).map_err(io::Error::other)?;
+            csv.write_field(&field)?;
+        }
+        csv.write_record(None::<&[u8]>)?;
     }
     csv.into_inner().map_err(|e| e.into_error())
 }
@@ -88,11 +108,16 @@ mod tests {
 
     #[test]
     fn numbers_round_trip_and_stay_readable() {
+        let text = |v: f64| {
+            let mut s = String::new();
+            number(v, &mut s).unwrap();
+            s
+        };
         for v in [6.4e-5, -1.5569127267, 1e-12, 3.4e20, 0.0, 1.0 / 3.0] {
-            assert_eq!(number(v).parse::<f64>().unwrap(), v);
+            assert_eq!(text(v).parse::<f64>().unwrap(), v);
         }
-        assert_eq!(number(6.4e-5), "6.4e-5");
-        assert_eq!(number(-1.5), "-1.5");
-        assert_eq!(number(f64::NAN), "NaN");
+        assert_eq!(text(6.4e-5), "6.4e-5");
+        assert_eq!(text(-1.5), "-1.5");
+        assert_eq!(text(f64::NAN), "NaN");
     }
 }
