@@ -48,6 +48,7 @@ fn settings(harmonics: Option<usize>, search: Option<CycleSearch>) -> LineSettin
         max_harmonics: 15,
         return_tolerance: 1e-3,
         search,
+        fold_starts: None,
     }
 }
 

@@ -56,6 +56,9 @@ pub struct TaskRecord<'a> {
     /// What the search for cycles not born at a Hopf point looked for and found.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub search: Option<&'a crate::study::search::SearchReport>,
+    /// What each start from a given fold looked for and found.
+    #[serde(skip_serializing_if = "<[_]>::is_empty")]
+    pub fold_starts: &'a [crate::study::search::FoldStartReport],
 }
 
 /// One branch of a task.
@@ -98,6 +101,7 @@ fn task(t: &TaskOutcome) -> TaskRecord<'_> {
         branches: record.branches,
         forced: record.forced,
         search: record.search,
+        fold_starts: record.fold_starts,
     }
 }
 

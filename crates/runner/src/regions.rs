@@ -327,6 +327,7 @@ mod tests {
             comparisons: Vec::new(),
             failures: Vec::new(),
             search: None,
+            fold_starts: Vec::new(),
         }
     }
 

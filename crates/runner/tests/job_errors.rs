@@ -363,3 +363,38 @@ fn check_prints_a_job_that_resolves_to_itself() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_bad_fold_start_is_rejected_at_its_place() {
+    let head = "name = \"t\"\n[continuation]\nrange = [-1.8, -0.3]\n";
+    rejected(
+        "fold-start-outside",
+        &format!("{head}[[continuation.fold_start]]\nat = -2.0\n"),
+        5,
+        "continuation.fold_start.at",
+    );
+    rejected(
+        "fold-start-no-at",
+        &format!("{head}[[continuation.fold_start]]\nat = -1.0\n[[continuation.fold_start]]\ntolerance = 0.1\n"),
+        6,
+        "continuation.fold_start.at",
+    );
+    rejected(
+        "fold-start-tolerance",
+        &format!("{head}[[continuation.fold_start]]\nat = -1.0\ntolerance = 2.0\n"),
+        6,
+        "continuation.fold_start.tolerance",
+    );
+    rejected(
+        "fold-start-typo",
+        &format!("{head}[[continuation.fold_start]]\nat = -1.0\nside = 1\n"),
+        6,
+        "continuation.fold_start.side",
+    );
+    rejected(
+        "fold-start-region-map",
+        "name = \"m\"\nkind = \"region_map\"\n[[continuation.fold_start]]\nat = -1.0\n",
+        3,
+        "continuation.fold_start",
+    );
+}

@@ -13,6 +13,7 @@ use continuation::periodic::{
 };
 use serde::Serialize;
 
+use super::fold_start::{self, FoldStartReport, FoldStarts};
 use super::harmonics::{self, Comparison};
 use super::listener::{self, Listener};
 use super::search::{self, CycleSearch, SearchReport};
@@ -43,6 +44,8 @@ pub struct LineSettings {
     pub return_tolerance: f64,
     /// The search for cycles no Hopf point gives birth to, when asked for.
     pub search: Option<CycleSearch>,
+    /// The starts from given folds of cycles, when asked for.
+    pub fold_starts: Option<FoldStarts>,
 }
 
 impl LineSettings {
@@ -67,7 +70,8 @@ pub struct CycleBranch {
     /// 1-based branch id (0 is the equilibrium branch in the tables).
     pub id: usize,
     /// Index of the Hopf point it starts from, in the equilibrium branch's list;
-    /// `None` for a branch from a cycle found by the search ([`super::search`]).
+    /// `None` for a branch from a cycle found by the search ([`super::search`])
+    /// or by a start from a given fold ([`super::fold_start`]).
     pub hopf: Option<usize>,
     /// Harmonics of its HB ansatz.
     pub harmonics: usize,
@@ -130,6 +134,8 @@ pub struct BranchStudy {
     pub failures: Vec<Failure>,
     /// What the search for cycles not born at a Hopf point did, when asked for.
     pub search: Option<Box<SearchReport>>,
+    /// What each start from a given fold did, in the order asked.
+    pub fold_starts: Vec<FoldStartReport>,
 }
 
 /// The point of a branch read for the criticality of the Hopf point it starts
@@ -239,12 +245,16 @@ pub fn run(
         });
     }
     let criticality = criticality(hopf, &cycles, c.return_tolerance);
+    let ps = c.periodic(chosen.unwrap_or(harmonics::AUTO_START));
     let search = c.search.as_ref().map(|s| {
-        let n = chosen.unwrap_or(harmonics::AUTO_START);
-        let ps = c.periodic(n);
         let (more, report) = search::run(&relative, s, &ps, &cycles, &mut failures, stage);
         cycles.extend(more);
         Box::new(report)
+    });
+    let fold_starts = c.fold_starts.as_ref().map_or_else(Vec::new, |s| {
+        let (more, reports) = fold_start::run(&relative, s, &ps, &cycles, &mut failures, stage);
+        cycles.extend(more);
+        reports
     });
     Ok(BranchStudy {
         equilibrium,
@@ -255,6 +265,7 @@ pub fn run(
         comparisons,
         failures,
         search,
+        fold_starts,
     })
 }
 

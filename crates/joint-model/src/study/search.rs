@@ -12,8 +12,8 @@ use continuation::equilibrium::BranchEnd;
 use continuation::forced::Plane;
 use continuation::integrate::Dopri5;
 use continuation::periodic::{
-    observed_branch_from_point, search_cycles, Attractor, CyclePoint, PeriodicSettings,
-    SearchSettings, SettleSettings,
+    observed_branch_from_point, search_cycles, Attractor, CyclePoint, PeriodicBranch,
+    PeriodicSettings, SearchSettings, SettleSettings,
 };
 use serde::Serialize;
 
@@ -150,83 +150,81 @@ fn describe(a: &Attractor) -> String {
     }
 }
 
-/// Searches the task of `family` (relative coordinates) for cycles on none of
-/// `known`, continues each new one with `periodic`, and returns the new branches
-/// (ids following `known`'s) and the report.
-pub fn run(
-    family: &JointFamily,
-    s: &CycleSearch,
-    periodic: &PeriodicSettings,
-    known: &[CycleBranch],
-    failures: &mut Vec<Failure>,
-    stage: &dyn Listener,
-) -> (Vec<CycleBranch>, SearchReport) {
-    let ro = family.base.ro;
-    let starts = kicked_states(ro, &s.kick_amplitudes);
-    let search = settings(s, ro);
-    let mut report = SearchReport {
-        values: s.values.clone(),
-        kick_amplitudes: s.kick_amplitudes.clone(),
-        starts: starts.clone(),
-        max_time: s.max_time,
-        found: Vec::new(),
-    };
-    let mut new: Vec<CycleBranch> = Vec::new();
-    for &value in &report.values {
+/// One search's fixed inputs: the family, the kicked starts, how they are
+/// settled, and how the cycles found are solved and continued. Shared by the
+/// search over the range ([`run`]) and the start from a given fold
+/// ([`super::fold_start`]).
+pub(super) struct Searcher<'a> {
+    family: &'a JointFamily,
+    starts: Vec<Vec<f64>>,
+    settings: SearchSettings,
+    periodic: &'a PeriodicSettings,
+}
+
+impl<'a> Searcher<'a> {
+    /// The searcher of `s` on `family` (relative coordinates), solving and
+    /// continuing with `periodic`.
+    pub(super) fn new(
+        family: &'a JointFamily,
+        s: &CycleSearch,
+        periodic: &'a PeriodicSettings,
+    ) -> Self {
+        let ro = family.base.ro;
+        Self {
+            family,
+            starts: kicked_states(ro, &s.kick_amplitudes),
+            settings: settings(s, ro),
+            periodic,
+        }
+    }
+
+    /// The kicked states every value starts from: `(u1, u2, u1', u2')`.
+    pub(super) fn starts(&self) -> &[Vec<f64>] {
+        &self.starts
+    }
+
+    /// Searches at `value`: each cycle found on none of `known` and `new` is
+    /// continued both ways and its branches appended to `new` (ids following
+    /// theirs). `None` (with a failure) when no search could be made there.
+    pub(super) fn at(
+        &self,
+        value: f64,
+        known: &[CycleBranch],
+        new: &mut Vec<CycleBranch>,
+        failures: &mut Vec<Failure>,
+        stage: &dyn Listener,
+    ) -> Option<ValueReport> {
+        let family = self.family;
         let label = format!("search at {} = {value}", family.parameter);
         stage.stage(&label);
-        let found = match search_cycles(family, value, &starts, &search, periodic) {
+        let found = match search_cycles(family, value, &self.starts, &self.settings, self.periodic)
+        {
             Ok(f) => f,
             Err(e) => {
                 failures.push(Failure::new(label, e.to_string()));
-                continue;
+                return None;
             }
         };
         let mut cycles = Vec::new();
         for f in &found.cycles {
-            let on = on_branch(family, &f.cycle, known.iter().chain(&new), periodic);
+            let on = on_branch(
+                family,
+                &f.cycle,
+                known.iter().chain(new.iter()),
+                self.periodic,
+            );
             let mut ids = Vec::new();
             if on.is_none() {
-                for forward in [true, false] {
-                    let what = format!("cycles from the search at {value}");
-                    stage.stage(&what);
-                    let mut observer = listener::points(stage);
-                    match observed_branch_from_point(
-                        family,
-                        &f.cycle,
-                        forward,
-                        periodic,
-                        &mut observer,
-                    ) {
-                        Ok(branch) => {
-                            let closed = matches!(branch.end, BranchEnd::Closed { .. });
-                            let failed = match branch.end {
-                                BranchEnd::Failed { lambda, ref reason } => {
-                                    Some(format!("at {} = {lambda}: {reason}", family.parameter))
-                                }
-                                BranchEnd::MaxPoints => Some(format!(
-                                    "the point budget ({}) ran out before the branch ended",
-                                    periodic.max_points
-                                )),
-                                _ => None,
-                            };
-                            if let Some(message) = failed {
-                                failures.push(Failure::new(what.clone(), message));
-                            }
-                            let id = known.len() + new.len() + 1;
-                            ids.push(id);
-                            new.push(CycleBranch {
-                                id,
-                                hopf: None,
-                                harmonics: periodic.harmonics,
-                                branch,
-                            });
-                            if closed {
-                                break;
-                            }
-                        }
-                        Err(e) => failures.push(Failure::new(what, e.to_string())),
-                    }
+                let what = format!("cycles from the search at {value}");
+                for branch in self.continued(&f.cycle, &what, failures, stage) {
+                    let id = known.len() + new.len() + 1;
+                    ids.push(id);
+                    new.push(CycleBranch {
+                        id,
+                        hopf: None,
+                        harmonics: self.periodic.harmonics,
+                        branch,
+                    });
                 }
             }
             cycles.push(CycleReport {
@@ -239,7 +237,7 @@ pub fn run(
                 branches: ids,
             });
         }
-        report.found.push(ValueReport {
+        Some(ValueReport {
             value,
             attractors: found
                 .starts
@@ -248,7 +246,81 @@ pub fn run(
                 .collect(),
             times: found.starts.iter().map(|r| r.time).collect(),
             cycles,
-        });
+        })
     }
+
+    /// The branches through `cycle`, forward then backward (only forward when
+    /// the family is closed); a branch that did not end at the range or on
+    /// itself is kept with a failure at `what`.
+    fn continued(
+        &self,
+        cycle: &CyclePoint,
+        what: &str,
+        failures: &mut Vec<Failure>,
+        stage: &dyn Listener,
+    ) -> Vec<PeriodicBranch> {
+        let mut branches = Vec::new();
+        for forward in [true, false] {
+            stage.stage(what);
+            let mut observer = listener::points(stage);
+            match observed_branch_from_point(
+                self.family,
+                cycle,
+                forward,
+                self.periodic,
+                &mut observer,
+            ) {
+                Ok(branch) => {
+                    let closed = matches!(branch.end, BranchEnd::Closed { .. });
+                    let failed = match branch.end {
+                        BranchEnd::Failed { lambda, ref reason } => {
+                            Some(format!("at {} = {lambda}: {reason}", self.family.parameter))
+                        }
+                        BranchEnd::MaxPoints => Some(format!(
+                            "the point budget ({}) ran out before the branch ended",
+                            self.periodic.max_points
+                        )),
+                        _ => None,
+                    };
+                    if let Some(message) = failed {
+                        failures.push(Failure::new(what, message));
+                    }
+                    branches.push(branch);
+                    if closed {
+                        break;
+                    }
+                }
+                Err(e) => failures.push(Failure::new(what, e.to_string())),
+            }
+        }
+        branches
+    }
+}
+
+/// Searches the task of `family` (relative coordinates) for cycles on none of
+/// `known`, continues each new one with `periodic`, and returns the new branches
+/// (ids following `known`'s) and the report.
+pub fn run(
+    family: &JointFamily,
+    s: &CycleSearch,
+    periodic: &PeriodicSettings,
+    known: &[CycleBranch],
+    failures: &mut Vec<Failure>,
+    stage: &dyn Listener,
+) -> (Vec<CycleBranch>, SearchReport) {
+    let searcher = Searcher::new(family, s, periodic);
+    let mut new = Vec::new();
+    let found = s
+        .values
+        .iter()
+        .filter_map(|&value| searcher.at(value, known, &mut new, failures, stage))
+        .collect();
+    let report = SearchReport {
+        values: s.values.clone(),
+        kick_amplitudes: s.kick_amplitudes.clone(),
+        starts: searcher.starts,
+        max_time: s.max_time,
+        found,
+    };
     (new, report)
 }

@@ -112,6 +112,7 @@ impl TaskBranches {
     ) -> Self {
         let ro_is_parameter = job
             .continuation
+            .as_ref()
             .is_some_and(|c| c.parameter == Parameter::Ro);
         let mut pieces = Vec::new();
         let mut special = Vec::new();

@@ -145,7 +145,7 @@ fn branch_figures<'a>(
     if measured {
         figures.push(pending(accuracy::Accuracy { tasks, x }));
     }
-    let name = job.continuation.map_or("", |c| c.parameter.name());
+    let name = job.continuation.as_ref().map_or("", |c| c.parameter.name());
     for t in tasks.iter().filter(|t| !t.pieces.is_empty()) {
         figures.push(pending(multipliers::Multipliers {
             task: t,

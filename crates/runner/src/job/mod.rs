@@ -3,6 +3,7 @@
 //! -> its tasks ([`Plan`]).
 
 pub mod error;
+pub mod fold_start;
 pub mod forced;
 pub mod forced_schema;
 pub mod resolve;

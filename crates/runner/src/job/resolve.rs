@@ -9,6 +9,7 @@ use joint_model::family::Parameter;
 use joint_model::{ParamError, PhysicalParams};
 use toml::Spanned;
 
+mod fold_start;
 mod forcing;
 mod region_map;
 mod search;
@@ -544,6 +545,10 @@ impl Checker<'_> {
             search: match &file.search {
                 Some(s) => Some(self.search(s.get_ref())?),
                 None => None,
+            },
+            fold_starts: match &file.fold_start {
+                Some(list) => self.fold_starts(list, range)?,
+                None => Vec::new(),
             },
         })
     }

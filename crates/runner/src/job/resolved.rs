@@ -238,7 +238,7 @@ impl Steps {
 }
 
 /// `[continuation]`, resolved.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Continuation {
     pub parameter: Parameter,
     pub range: [f64; 2],
@@ -255,6 +255,9 @@ pub struct Continuation {
     /// The search for cycles no Hopf point gives birth to (off without the table).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub search: Option<super::search::CycleSearch>,
+    /// The cycle branches started from given folds (`[[continuation.fold_start]]`).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub fold_starts: Vec<joint_model::study::fold_start::FoldStart>,
 }
 
 impl Default for Continuation {
@@ -273,6 +276,7 @@ impl Default for Continuation {
             equilibrium: Steps::equilibrium(),
             periodic: Steps::periodic(),
             search: None,
+            fold_starts: Vec::new(),
         }
     }
 }

@@ -116,6 +116,8 @@ pub struct ContinuationFile {
     pub periodic: StepsFile,
     /// `[continuation.search]`: cycles not born at a Hopf point.
     pub search: Option<Spanned<super::search::SearchFile>>,
+    /// `[[continuation.fold_start]]`: cycle branches from given folds.
+    pub fold_start: Option<Spanned<Vec<Spanned<super::fold_start::FoldStartFile>>>>,
 }
 
 /// `[continuation.equilibrium]` and `[continuation.periodic]`: step control.

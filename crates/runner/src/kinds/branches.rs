@@ -53,7 +53,7 @@ impl Study for Branches {
     }
 
     fn starts_at(&self, job: &Job) -> Option<(Parameter, f64)> {
-        job.continuation.map(|c| (c.parameter, c.start))
+        job.continuation.as_ref().map(|c| (c.parameter, c.start))
     }
 
     fn run(&self, job: &Job, task: &Task, observer: &dyn Listener) -> Box<dyn Outcome> {
@@ -125,6 +125,7 @@ impl Outcome for BranchOutcome {
             branches: std::iter::once(eq).chain(cycles).collect(),
             forced: None,
             search: study.search.as_deref(),
+            fold_starts: &study.fold_starts,
         }
     }
 

@@ -164,6 +164,8 @@ pub struct Record<'a> {
     pub forced: Option<crate::forced::ForcedRecord<'a>>,
     /// What the search for cycles not born at a Hopf point looked for and found.
     pub search: Option<&'a crate::study::search::SearchReport>,
+    /// What each start from a given fold looked for and found.
+    pub fold_starts: &'a [crate::study::search::FoldStartReport],
 }
 
 /// A task that produced nothing usable (its first stage failed, or it panicked).

@@ -155,7 +155,7 @@ mod tests {
         let text = "name = \"m\"\nkind = \"region_map\"\n[region_map]\nplane = [\"xc\", \"zeta\"]\nx_range = [-3.0, 0.0]\ny_range = [0.02, 0.08]\n";
         let job = resolve(Path::new("m.toml"), text).unwrap();
         assert_eq!(job.output.tables, TABLES.to_vec());
-        let c = job.continuation.unwrap();
+        let c = job.continuation.clone().unwrap();
         assert_eq!(
             (c.parameter.name(), c.range, c.start),
             ("xc", [-3.0, 0.0], -3.0)

@@ -83,7 +83,7 @@ pub fn run(
         parameter: first,
         range: m.x_range,
         start: m.x_range[0],
-        ..*c
+        ..c.clone()
     };
     let mut failures = Vec::new();
     let study_line = |value: f64| {

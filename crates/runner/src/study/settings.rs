@@ -5,6 +5,7 @@ use continuation::arclength::Settings;
 use continuation::equilibrium::EquilibriumSettings;
 use continuation::integrate::GaussLegendre;
 use continuation::periodic::{FloquetMethod, PeriodicSettings, PhaseCondition};
+use joint_model::study::fold_start::FoldStarts;
 use joint_model::study::line::LineSettings;
 use joint_model::study::search::CycleSearch;
 
@@ -81,11 +82,21 @@ pub fn line(c: &Continuation, ro: f64) -> LineSettings {
         auto_tolerance: c.auto_tolerance,
         max_harmonics: c.max_harmonics,
         return_tolerance: c.return_tolerance,
-        search: c.search.map(|s| CycleSearch {
-            values: s.values(c.range),
-            kick_amplitudes: s.kick_amplitudes(),
-            max_time: s.max_time,
-            tolerance: s.tolerance,
+        search: c.search.map(|s| search(&s, c.range)),
+        fold_starts: (!c.fold_starts.is_empty()).then(|| FoldStarts {
+            folds: c.fold_starts.clone(),
+            // Settled as the search settles, at its defaults without the table.
+            settle: search(&c.search.unwrap_or_default(), c.range),
         }),
+    }
+}
+
+/// The search of `s` over `range`.
+fn search(s: &crate::job::search::CycleSearch, range: [f64; 2]) -> CycleSearch {
+    CycleSearch {
+        values: s.values(range),
+        kick_amplitudes: s.kick_amplitudes(),
+        max_time: s.max_time,
+        tolerance: s.tolerance,
     }
 }

@@ -1,11 +1,17 @@
 //! Helpers shared by the runner's integration tests: the built binary, the
-//! repository's files, scratch folders, and CSV reading.
+//! repository's files, scratch folders, CSV reading, and the direct time
+//! integration that checks a cycle at yc = 1.4.
 
 #![allow(dead_code)]
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
+
+use continuation::family::SystemFamily;
+use continuation::integrate::{Dopri5, Dopri5Work};
+use joint_model::family::{Coordinates, JointFamily, Parameter};
+use joint_model::NormalizedParams;
 
 /// The repository root (the job files the tests run are its `jobs/`).
 pub fn repo() -> PathBuf {
@@ -114,4 +120,66 @@ pub fn tables(dir: &Path) -> BTreeMap<String, Vec<u8>> {
             )
         })
         .collect()
+}
+
+/// Where the large-cycle fold curve of the (xc, yc) plane crosses the line
+/// yc = 1.4 of the reference set (located on that curve,
+/// `continuation::codim2::CycleFoldCurve`, traced down from the fold of the
+/// yc = 2 branch at n = 5: independent of any branch along the line).
+pub const FOLDS_YC_1_4: [f64; 2] = [-1.097_679_578_8, -0.581_811_599_7];
+
+/// The frequency and radius R1 of the motion at `xc` (yc = 1.4) by direct
+/// integration from `start` (relative coordinates): 3000 time units, then 60
+/// more sampled every 1e-3; the period from the first and last
+/// maxima of u1 (parabolic interpolation on the samples), the radius from the
+/// extreme samples.
+pub fn integrated(xc: f64, start: &[f64]) -> (f64, f64) {
+    let params = NormalizedParams::reference().with_tool(xc, 1.4);
+    let family = JointFamily {
+        base: params,
+        parameter: Parameter::Xc,
+        coordinates: Coordinates::Relative,
+    };
+    let sys = family.system(xc).unwrap();
+    let field = sys.first_order().unwrap();
+    let ro = params.ro;
+    let solver = Dopri5 {
+        rtol: 1e-11,
+        atol: 1e-11 * ro,
+        max_steps: 10_000_000,
+        ..Dopri5::default()
+    };
+    let mut work = Dopri5Work::new(4);
+    let mut x = start.to_vec();
+    solver
+        .integrate(&field, 0.0, &mut x, 3000.0, &mut work)
+        .unwrap();
+    let dt = 1e-3;
+    let times: Vec<f64> = (0..=60_000).map(|k| 3000.0 + k as f64 * dt).collect();
+    let mut u1 = Vec::with_capacity(times.len());
+    solver
+        .integrate_dense(
+            &field,
+            3000.0,
+            &mut x,
+            3060.0,
+            &times,
+            |_, s| u1.push(s[0]),
+            &mut work,
+        )
+        .unwrap();
+    let maxima: Vec<f64> = (1..u1.len() - 1)
+        .filter(|&k| u1[k] > u1[k - 1] && u1[k] >= u1[k + 1])
+        .map(|k| {
+            let (a, b, c) = (u1[k - 1], u1[k], u1[k + 1]);
+            times[k] + 0.5 * dt * (a - c) / (a - 2.0 * b + c)
+        })
+        .collect();
+    let period = (maxima[maxima.len() - 1] - maxima[0]) / (maxima.len() - 1) as f64;
+    let (lo, hi) = u1
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
+            (l.min(*v), h.max(*v))
+        });
+    (std::f64::consts::TAU / period, 0.5 * (hi - lo))
 }

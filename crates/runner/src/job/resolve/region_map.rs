@@ -97,6 +97,13 @@ impl Checker<'_> {
                 "a region map's seed lines run along its first parameter over x_range: [region_map] sets it",
             ));
         }
+        if let Some(list) = &given_c.fold_start {
+            return Err(self.error(
+                list.span(),
+                "continuation.fold_start",
+                "a region map starts no branch from a given fold: its seed lines cross the whole plane",
+            ));
+        }
         let search = self.value(&r.search, "region_map.search", true, |_| Ok(()))?;
         if let (false, Some(s)) = (search, &given_c.search) {
             return Err(self.error(
