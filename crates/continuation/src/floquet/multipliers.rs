@@ -131,15 +131,30 @@ impl Multipliers {
     /// The test function of a crossing of the given kind: `|rho| - 1` for the
     /// non-trivial multiplier of that kind closest to the unit circle (`+1`: real
     /// positive, `-1`: real negative, complex: a pair), or `None` if there is none.
+    ///
+    /// A real multiplier that crosses `+-1` can still be one of a complex pair at
+    /// the start of the step: the pair meets on the real axis inside the circle
+    /// and one of the two it splits into passes `+-1` within the same step. With
+    /// no real multiplier on that side, the complex ones there stand in: their
+    /// modulus runs on continuously into the real pair's where they meet, so the
+    /// test still changes sign at the crossing (and is located there).
     pub fn crossing_test(&self, kind: Crossing) -> Option<f64> {
-        self.classified()
-            .filter(|&(v, real)| match kind {
-                Crossing::PlusOne => real && v.re > 0.0,
-                Crossing::MinusOne => real && v.re < 0.0,
-                Crossing::Complex => !real,
-            })
-            .map(|(v, _)| v.norm() - 1.0)
-            .min_by(|a, b| a.abs().total_cmp(&b.abs()))
+        let nearest = |pick: &dyn Fn(Complex64, bool) -> bool| {
+            self.classified()
+                .filter(|&(v, real)| pick(v, real))
+                .map(|(v, _)| v.norm() - 1.0)
+                .min_by(|a, b| a.abs().total_cmp(&b.abs()))
+        };
+        let side = |v: Complex64| match kind {
+            Crossing::PlusOne => v.re > 0.0,
+            _ => v.re < 0.0,
+        };
+        match kind {
+            Crossing::Complex => nearest(&|_, real| !real),
+            Crossing::PlusOne | Crossing::MinusOne => {
+                nearest(&|v, real| real && side(v)).or_else(|| nearest(&|v, _| side(v)))
+            }
+        }
     }
 }
 
@@ -156,4 +171,33 @@ pub enum Crossing {
     MinusOne,
     /// As a complex pair.
     Complex,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn of(values: &[(f64, f64)]) -> Multipliers {
+        Multipliers::forced(values.iter().map(|&(re, im)| Complex64::new(re, im)).collect())
+    }
+
+    #[test]
+    fn a_pair_that_splits_past_minus_one_within_a_step_changes_the_minus_one_test() {
+        // Before the step a complex pair inside the circle; after it, the real
+        // pair it split into, one of them past -1.
+        let before = of(&[(-0.9, 0.1), (-0.9, -0.1), (0.3, 0.0)]);
+        let after = of(&[(-1.2, 0.0), (-0.6, 0.0), (0.3, 0.0)]);
+        assert_eq!(before.signature().real_below_minus_one, 0);
+        assert_eq!(after.signature().real_below_minus_one, 1);
+        let (b, a) = (
+            before.crossing_test(Crossing::MinusOne).unwrap(),
+            after.crossing_test(Crossing::MinusOne).unwrap(),
+        );
+        assert!((b - (0.82f64.sqrt() - 1.0)).abs() < 1e-15 && (a - 0.2).abs() < 1e-15);
+        // The pair stands in on its own side only, and a real multiplier there
+        // comes first.
+        assert_eq!(before.crossing_test(Crossing::PlusOne), Some(0.3 - 1.0));
+        let mixed = of(&[(-0.95, 0.2), (-0.95, -0.2), (-0.5, 0.0)]);
+        assert_eq!(mixed.crossing_test(Crossing::MinusOne), Some(-0.5));
+    }
 }

@@ -47,15 +47,14 @@ fn doublings(epsilon: f64) -> Vec<CyclePoint> {
         .unwrap()
         .hopf;
     assert_eq!(hopf.len(), 1, "{hopf:?}");
-    // Short steps: where the tongue is wide the complex pair meets on the
-    // negative axis just before a multiplier passes -1, and a step over both
-    // sees no real multiplier before it (the crossing goes undetected).
-    let mut cycles = PeriodicSettings {
+    // The default steps: where the tongue is wide the complex pair meets on the
+    // negative axis just before a multiplier passes -1, so one step can hold
+    // both, with no real multiplier before it (the pair stands in for the test).
+    let cycles = PeriodicSettings {
         lambda_tolerance: 1e-12,
         max_points: 5000,
         ..settings(HARMONICS, 0.05, WINDOW.first[1])
     };
-    cycles.arclength.max_step = 0.01;
     branch_from_hopf(&family, &hopf[0], &cycles)
         .unwrap()
         .special
