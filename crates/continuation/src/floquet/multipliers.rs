@@ -178,7 +178,12 @@ mod tests {
     use super::*;
 
     fn of(values: &[(f64, f64)]) -> Multipliers {
-        Multipliers::forced(values.iter().map(|&(re, im)| Complex64::new(re, im)).collect())
+        Multipliers::forced(
+            values
+                .iter()
+                .map(|&(re, im)| Complex64::new(re, im))
+                .collect(),
+        )
     }
 
     #[test]
