@@ -144,7 +144,7 @@ fn the_torus_curve_meets_the_torus_points_of_lines_it_was_not_started_from() {
         .iter()
         .min_by(|a, b| from_seed(a).total_cmp(&from_seed(b)))
         .expect("the start point");
-    let Measure::Torus { angle } = at_start.measure else {
+    let Measure::Torus { angle, .. } = at_start.measure else {
         panic!("not a torus point: {at_start:?}");
     };
     assert!(

@@ -62,6 +62,9 @@ pub struct TorusPoint {
     /// multipliers are `e^(+-i theta)` (0 and `pi` are the strong resonances 1:1
     /// and 1:2, where the curve meets a fold or a period-doubling curve).
     pub angle: f64,
+    /// `sin` of the unfolded angle `2 pi beta / w`: changes sign where the
+    /// curve passes a strong resonance (`beta` through 0 or `w / 2`).
+    pub resonance: f64,
     /// Its Fourier coefficients (physical units, [`Layout`] order).
     pub coefficients: Vec<f64>,
     /// The tangent's components along `first` and `second`.
@@ -156,6 +159,7 @@ impl<'a, F: TwoParameterFamily + ?Sized> TorusCurve<'a, F> {
             second: p.x[m + 1],
             omega,
             angle: theta.min(std::f64::consts::TAU - theta),
+            resonance: theta.sin(),
             coefficients: p.x[..m].iter().map(|c| c * scale).collect(),
             turning: [p.tangent[m + 3], p.tangent[m + 1]],
         }

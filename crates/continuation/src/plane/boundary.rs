@@ -55,6 +55,10 @@ pub enum Measure {
         /// The angle `theta` in `[0, pi]` of the critical multipliers
         /// `e^(+-i theta)`.
         angle: f64,
+        /// `sin theta` of the unfolded angle `2 pi beta / w`: through zero at a
+        /// strong resonance, 1:1 (`theta` -> 0) or 1:2 (`theta` -> `pi`), where
+        /// the critical pair turns real and the torus curve ends.
+        resonance: f64,
     },
     /// A period-doubling curve point (no quantity of its own).
     PeriodDoubling,
@@ -96,6 +100,15 @@ pub enum Codim2Kind {
     /// coefficient changes sign, where two fold branches of the curve meet
     /// (the projection on the plane turns back, both tangent components vanish).
     Cusp,
+    /// Strong resonance 1:1 on a torus curve: the critical pair `e^(+-i theta)`
+    /// meets at +1 (`theta` through 0; the curve ends there, on a fold curve).
+    /// The torus system is singular there: the point is the curve's last one
+    /// before it, within a step (its coefficient `sin theta` says how near).
+    Resonance1To1,
+    /// Strong resonance 1:2 on a torus curve: the pair meets at -1 (`theta`
+    /// through `pi`; the curve ends there, on a period-doubling curve); the
+    /// last point before it, as for 1:1.
+    Resonance1To2,
 }
 
 impl Codim2Kind {
@@ -109,6 +122,8 @@ impl Codim2Kind {
             Codim2Kind::TurnSecond => "turn_second",
             Codim2Kind::FoldMeetsHopf => "fold_meets_hopf",
             Codim2Kind::Cusp => "cusp",
+            Codim2Kind::Resonance1To1 => "resonance_1_1",
+            Codim2Kind::Resonance1To2 => "resonance_1_2",
         }
     }
 }
@@ -146,6 +161,9 @@ pub enum CurveEnd {
     Closed,
     /// A fold-of-cycles curve ended on a Hopf curve (zero amplitude).
     OnHopfCurve { first: f64, second: f64 },
+    /// A torus curve ended at a strong resonance (1:1 or 1:2) just past this
+    /// point, its last.
+    Resonance { first: f64, second: f64 },
     /// The point budget ran out.
     MaxPoints,
     /// The step failed (or a point could not be evaluated) here.

@@ -77,7 +77,10 @@ impl<F: TwoParameterFamily + ?Sized> BoundaryProblem for TorusCurve<'_, F> {
             second: c.second,
             omega: c.omega,
             turning: c.turning,
-            measure: Measure::Torus { angle: c.angle },
+            measure: Measure::Torus {
+                angle: c.angle,
+                resonance: c.resonance,
+            },
         })
     }
 
@@ -164,7 +167,8 @@ pub(crate) fn fold_events() -> Vec<SignChange> {
     events
 }
 
-/// The events of a torus or period-doubling curve: its turns.
+/// The events of a torus or period-doubling curve: its turns (a torus curve's
+/// strong resonances end its walk, [`super::trace`]).
 pub(crate) fn turn_events() -> Vec<SignChange> {
     TURNS.into()
 }

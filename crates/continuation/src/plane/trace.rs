@@ -83,6 +83,9 @@ pub(crate) enum Found {
     Edge(BoundaryPoint),
     Closed,
     OnHopf(BoundaryPoint),
+    /// A torus curve's end within the step after this point, where its critical
+    /// pair meets at +1 or -1.
+    Resonance(Codim2Kind, BoundaryPoint),
 }
 
 /// One walk of a curve as a [`Branch`].
@@ -114,6 +117,28 @@ impl<P: BoundaryProblem> Branch for Walk<'_, P> {
         if let Measure::CycleFold { amplitude, .. } = a.measure {
             if amplitude < self.settings.shrink_amplitude * self.settings.scale {
                 let found = Some(Found::OnHopf(*a));
+                return Some(Stop { end, found });
+            }
+        }
+        // At a strong resonance the critical pair turns real: past it the
+        // pencil's singular pair is the mirror of the curve already walked (beta
+        // of the other sign). The torus system is singular there, so the point
+        // cannot be located by bisection: the curve ends at its last point before.
+        if let (
+            Measure::Torus {
+                angle,
+                resonance: r,
+            },
+            Measure::Torus { resonance: s, .. },
+        ) = (b.measure, a.measure)
+        {
+            if r * s < 0.0 {
+                let kind = if angle.cos() > 0.0 {
+                    Codim2Kind::Resonance1To1
+                } else {
+                    Codim2Kind::Resonance1To2
+                };
+                let found = Some(Found::Resonance(kind, *b));
                 return Some(Stop { end, found });
             }
         }
@@ -358,6 +383,15 @@ pub(crate) fn trace<P: BoundaryProblem>(
                     curves: Vec::new(),
                 })
             }
+            Found::Resonance(kind, point) => codim2.push(Codim2Point {
+                kind,
+                point,
+                coefficient: match point.measure {
+                    Measure::Torus { resonance, .. } => resonance,
+                    _ => 0.0,
+                },
+                curves: Vec::new(),
+            }),
             Found::OnHopf(point) => codim2.push(Codim2Point {
                 kind: Codim2Kind::FoldMeetsHopf,
                 point,
@@ -392,6 +426,10 @@ fn curve_end(end: &BranchEnd, found: &[Found], last: Option<&BoundaryPoint>) -> 
         Some(Found::OnHopf(p)) => {
             let (first, second) = at(p);
             return CurveEnd::OnHopfCurve { first, second };
+        }
+        Some(Found::Resonance(_, p)) => {
+            let (first, second) = at(p);
+            return CurveEnd::Resonance { first, second };
         }
         _ => {}
     }

@@ -75,11 +75,21 @@ pub fn curve(kind: &str) -> (String, Stroke) {
 
 /// A kind of codimension-two point that is marked: its `kind` in
 /// `codim2_points.csv`, its label on the map and its legend text.
-const POINTS: [(&str, &str, &str); 4] = [
+const POINTS: [(&str, &str, &str); 6] = [
     ("bautin", "GH", "GH: Bautin point (l1 = 0)"),
     ("cusp", "CP", "CP: cusp of a fold curve"),
     ("bogdanov_takens", "BT", "BT: Bogdanov-Takens point"),
     ("zero_hopf", "ZH", "ZH: zero-Hopf point"),
+    (
+        "resonance_1_1",
+        "R1",
+        "R1: 1:1 resonance (a torus curve ends)",
+    ),
+    (
+        "resonance_1_2",
+        "R2",
+        "R2: 1:2 resonance (a torus curve ends)",
+    ),
 ];
 
 /// The label on the map and the legend text of a point of kind `kind`, if

@@ -37,7 +37,7 @@ pub fn curves(t: &Task, m: &RegionMapStudy) -> Vec<Vec<Cell>> {
                     Measure::CycleFold { amplitude, cusp } => {
                         [None, None, Some(amplitude), cusp, None]
                     }
-                    Measure::Torus { angle } => [None, None, None, None, Some(angle)],
+                    Measure::Torus { angle, .. } => [None, None, None, None, Some(angle)],
                     Measure::PeriodDoubling => [None; 5],
                 };
                 row.extend(values.map(optional));
