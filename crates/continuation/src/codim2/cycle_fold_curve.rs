@@ -17,7 +17,7 @@
 
 use faer::Mat;
 
-use super::numeric::{second_parameter_direction, Differenced};
+use super::numeric::{bordered_last, second_parameter_direction, Differenced};
 use super::{Codim2Error, TwoParameterFamily};
 use crate::arclength::{unit, Point, ProblemError};
 use crate::hb::{HarmonicBalance, Layout, Part};
@@ -216,12 +216,7 @@ impl<'a, F: TwoParameterFamily + ?Sized> CycleFoldCurve<'a, F> {
                 self.entry(i, j)
             }
         });
-        self.lu.matrix().copy_from(&a);
-        self.lu.factor().map_err(ProblemError::Singular)?;
-        let mut rhs = vec![0.0; n];
-        rhs[n - 1] = 1.0;
-        self.lu.solve_in_place(&mut rhs);
-        Ok(rhs)
+        bordered_last(&mut self.lu, &a)
     }
 }
 

@@ -5,6 +5,7 @@ use faer::linalg::solvers::Solve;
 use faer::{c64, Mat, MatMut};
 
 use crate::arclength::{Problem, ProblemError};
+use crate::linear::DenseLu;
 
 use super::Codim2Error;
 
@@ -124,6 +125,19 @@ impl<P: Differenced> Problem for P {
         }
         Ok(())
     }
+}
+
+/// The solution of a real bordered system `a` (`[[A, b], [c^T, 0]]`, or its
+/// transpose) for the last unit vector, `(v, g)`, factored in `lu`: the scalar
+/// `g` of a minimally augmented fold or period-doubling condition.
+pub(crate) fn bordered_last(lu: &mut DenseLu, a: &Mat<f64>) -> Result<Vec<f64>, ProblemError> {
+    let n = a.nrows();
+    lu.matrix().copy_from(a);
+    lu.factor().map_err(ProblemError::Singular)?;
+    let mut rhs = vec![0.0; n];
+    rhs[n - 1] = 1.0;
+    lu.solve_in_place(&mut rhs);
+    Ok(rhs)
 }
 
 /// The start direction of a curve whose unknowns (and tracked parameter) number
