@@ -59,6 +59,9 @@ pub struct TaskRecord<'a> {
     /// A region map's raster: its cells and the band between curves that set them.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub raster: Option<crate::kinds::region_map::RasterRecord>,
+    /// What each start from a given fold looked for and found.
+    #[serde(skip_serializing_if = "<[_]>::is_empty")]
+    pub fold_starts: &'a [crate::study::search::FoldStartReport],
 }
 
 /// One branch of a task.
@@ -102,6 +105,7 @@ fn task(t: &TaskOutcome) -> TaskRecord<'_> {
         forced: record.forced,
         search: record.search,
         raster: record.raster,
+        fold_starts: record.fold_starts,
     }
 }
 

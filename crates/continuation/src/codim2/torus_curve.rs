@@ -19,18 +19,19 @@
 //! `(q, w, second, beta)` with the tracked parameter `first` (Kuznetsov 3rd ed.,
 //! section 10.3.3, on the minimally augmented Neimark-Sacker system of a cycle).
 
-use faer::{c64, Mat, MatMut};
+use faer::{c64, Mat};
 
-use super::numeric::{linearize_by_differences, second_parameter_direction};
+use super::numeric::{second_parameter_direction, Differenced};
 use super::{Codim2Error, TwoParameterFamily};
-use crate::arclength::{Point, Problem, ProblemError};
+use crate::arclength::{Point, ProblemError};
 use crate::floquet::hill_multipliers;
 use crate::hb::{HarmonicBalance, Layout, Part};
 use crate::linear::DenseLu;
 use crate::periodic::CyclePoint;
 use crate::polynomial::PolynomialSystem;
 
-/// The extended system of a torus curve as an arclength [`Problem`].
+/// The extended system of a torus curve as an arclength
+/// [`crate::arclength::Problem`].
 pub struct TorusCurve<'a, F: TwoParameterFamily + ?Sized> {
     family: &'a F,
     hb: HarmonicBalance,
@@ -61,6 +62,9 @@ pub struct TorusPoint {
     /// multipliers are `e^(+-i theta)` (0 and `pi` are the strong resonances 1:1
     /// and 1:2, where the curve meets a fold or a period-doubling curve).
     pub angle: f64,
+    /// `sin` of the unfolded angle `2 pi beta / w`: changes sign where the
+    /// curve passes a strong resonance (`beta` through 0 or `w / 2`).
+    pub resonance: f64,
     /// Its Fourier coefficients (physical units, [`Layout`] order).
     pub coefficients: Vec<f64>,
     /// The tangent's components along `first` and `second`.
@@ -155,6 +159,7 @@ impl<'a, F: TwoParameterFamily + ?Sized> TorusCurve<'a, F> {
             second: p.x[m + 1],
             omega,
             angle: theta.min(std::f64::consts::TAU - theta),
+            resonance: theta.sin(),
             coefficients: p.x[..m].iter().map(|c| c * scale).collect(),
             turning: [p.tangent[m + 3], p.tangent[m + 1]],
         }
@@ -267,7 +272,9 @@ fn pencil_parts(
     }
 }
 
-impl<F: TwoParameterFamily + ?Sized> Problem for TorusCurve<'_, F> {
+/// The exact residual; its derivatives by central differences (`g` is a
+/// bordered solve, whose derivative would need second derivatives of the HB).
+impl<F: TwoParameterFamily + ?Sized> Differenced for TorusCurve<'_, F> {
     fn dim(&self) -> usize {
         self.hb.layout().len() + 3
     }
@@ -279,18 +286,5 @@ impl<F: TwoParameterFamily + ?Sized> Problem for TorusCurve<'_, F> {
         r[m + 1] = g.re;
         r[m + 2] = g.im;
         Ok(())
-    }
-
-    /// The exact residual; its derivatives by central differences (`g` is a
-    /// bordered solve, whose derivative would need second derivatives of the HB).
-    fn linearize(
-        &mut self,
-        x: &[f64],
-        first: f64,
-        r: &mut [f64],
-        jx: MatMut<'_, f64>,
-        jl: &mut [f64],
-    ) -> Result<(), ProblemError> {
-        linearize_by_differences(self, x, first, r, jx, jl)
     }
 }

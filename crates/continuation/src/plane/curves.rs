@@ -1,12 +1,15 @@
 //! The kinds of boundary on the plane tracer: the codim2 module's extended
-//! systems ([`HopfCurve`], [`CycleFoldCurve`], [`TorusCurve`]) read as plane
+//! systems ([`HopfCurve`], [`CycleFoldCurve`], [`TorusCurve`],
+//! [`PeriodDoublingCurve`]) read as plane
 //! points, and the test functions of the codimension-two points (Bautin,
 //! Bogdanov-Takens, zero-Hopf; cusps of fold curves) and turns met along each.
 
 use super::boundary::{BoundaryPoint, Codim2Kind, Measure};
 use super::trace::{BoundaryProblem, SignChange};
 use crate::arclength::{Point, ProblemError};
-use crate::codim2::{Codim2Error, CycleFoldCurve, HopfCurve, TorusCurve, TwoParameterFamily};
+use crate::codim2::{
+    Codim2Error, CycleFoldCurve, HopfCurve, PeriodDoublingCurve, TorusCurve, TwoParameterFamily,
+};
 
 impl<F: TwoParameterFamily + ?Sized> BoundaryProblem for HopfCurve<'_, F> {
     /// The point with `l1` and `det K_t`; a failing normal form leaves them
@@ -74,7 +77,27 @@ impl<F: TwoParameterFamily + ?Sized> BoundaryProblem for TorusCurve<'_, F> {
             second: c.second,
             omega: c.omega,
             turning: c.turning,
-            measure: Measure::Torus { angle: c.angle },
+            measure: Measure::Torus {
+                angle: c.angle,
+                resonance: c.resonance,
+            },
+        })
+    }
+
+    fn start_direction(&self, up: bool) -> Vec<f64> {
+        self.direction(up)
+    }
+}
+
+impl<F: TwoParameterFamily + ?Sized> BoundaryProblem for PeriodDoublingCurve<'_, F> {
+    fn boundary_point(&mut self, p: &Point) -> Result<BoundaryPoint, ProblemError> {
+        let c = self.point(p);
+        Ok(BoundaryPoint {
+            first: c.first,
+            second: c.second,
+            omega: c.omega,
+            turning: c.turning,
+            measure: Measure::PeriodDoubling,
         })
     }
 
@@ -144,7 +167,8 @@ pub(crate) fn fold_events() -> Vec<SignChange> {
     events
 }
 
-/// The events of a torus curve: its turns.
-pub(crate) fn torus_events() -> Vec<SignChange> {
+/// The events of a torus or period-doubling curve: its turns (a torus curve's
+/// strong resonances end its walk, [`super::trace`]).
+pub(crate) fn turn_events() -> Vec<SignChange> {
     TURNS.into()
 }

@@ -166,6 +166,8 @@ pub struct Record<'a> {
     pub search: Option<&'a crate::study::search::SearchReport>,
     /// A region map's raster: its cells and the band between curves that set them.
     pub raster: Option<region_map::RasterRecord>,
+    /// What each start from a given fold looked for and found.
+    pub fold_starts: &'a [crate::study::search::FoldStartReport],
 }
 
 /// A task that produced nothing usable (its first stage failed, or it panicked).
