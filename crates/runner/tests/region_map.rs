@@ -19,7 +19,7 @@ mod common;
 use common::{run_ok, scratch, Csv};
 
 /// The window: xc in [-2, -0.4], yc in [1.6, 2.4], one seed line (yc = 2), the
-/// check line 1.75, a base raster of 80 x 40 cells refined up to 400000; the
+/// check line 1.75, a base raster of 80 x 40 cells refined up to 2000000; the
 /// lines search for cycles (the map's default).
 const MAP: &str = "name = \"small_map\"
 kind = \"region_map\"
@@ -30,7 +30,7 @@ y_range = [1.6, 2.4]
 seed_lines = 1
 check_lines = [1.75]
 raster = [80, 40]
-max_cells = 400000
+max_cells = 2000000
 
 [continuation]
 harmonics = 5
@@ -172,7 +172,7 @@ fn a_small_map_agrees_with_a_one_d_study_off_its_seeds() {
     }
 
     // Regions: each of the study's regions is a region of the plane, with its
-    // name among the plane region's names and the same structure; none of the
+    // name among the plane region's names (a paper name) and the same structure; none of the
     // plane's regions is in conflict or unnamed.
     let structure = |csv: &Csv, r: &[String]| {
         ["fixed_point", "stable_cycles", "unstable_cycles"].map(|c| r[csv.column(c)].clone())
@@ -180,7 +180,9 @@ fn a_small_map_agrees_with_a_one_d_study_off_its_seeds() {
     for r in &one_d.rows {
         let name = &r[one_d.column("name")];
         let found = plane.rows.iter().any(|p| {
-            p[plane.column("name")].split('/').any(|n| n == name)
+            // A line's neutral labels (R1, R2, ...: not the paper's layout)
+            // name no region of the plane.
+            (name.starts_with('R') || p[plane.column("name")].split('/').any(|n| n == name))
                 && structure(&plane, p) == structure(&one_d, r)
         });
         assert!(

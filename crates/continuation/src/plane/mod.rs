@@ -14,6 +14,8 @@
 mod atlas;
 mod boundary;
 mod curves;
+#[cfg(test)]
+mod fixtures;
 mod raster;
 mod resolution;
 mod seeds;

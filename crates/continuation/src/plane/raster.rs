@@ -128,6 +128,27 @@ impl Raster {
         self.cells[j * self.columns + i]
     }
 
+    /// Per component, whether it is solid: some cell of it has all eight
+    /// neighbours in it too. A component with no such 3 x 3 block is a sliver,
+    /// nowhere two cells wide: a piece of a wedge's tip between curves closer
+    /// than a cell, cut off by the walls (a resolved band holds whole blocks,
+    /// see [`Resolution`]).
+    pub fn solid(&self) -> Vec<bool> {
+        let mut solid = vec![false; self.count];
+        let at = |i: usize, j: usize| self.cells[j * self.columns + i];
+        for j in 1..self.rows.saturating_sub(1) {
+            for i in 1..self.columns.saturating_sub(1) {
+                let Some(k) = at(i, j) else { continue };
+                if !solid[k]
+                    && (j - 1..=j + 1).all(|b| (i - 1..=i + 1).all(|a| at(a, b) == Some(k)))
+                {
+                    solid[k] = true;
+                }
+            }
+        }
+        solid
+    }
+
     /// The point `(first, second)` of the window at unit coordinates `u`.
     pub fn point(&self, u: [f64; 2]) -> (f64, f64) {
         let (a, b) = (self.window.first, self.window.second);
@@ -147,37 +168,7 @@ impl Raster {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::plane::boundary::{Boundary, BoundaryKind, BoundaryPoint, CurveEnd, Measure};
-
-    /// A curve through the given plane points.
-    fn curve(points: &[(f64, f64)]) -> Boundary {
-        Boundary {
-            id: 1,
-            kind: BoundaryKind::Hopf,
-            harmonics: None,
-            points: points
-                .iter()
-                .map(|&(first, second)| BoundaryPoint {
-                    first,
-                    second,
-                    omega: 1.0,
-                    turning: [0.0; 2],
-                    measure: Measure::CycleFold {
-                        amplitude: 1.0,
-                        cusp: None,
-                    },
-                })
-                .collect(),
-            crossings: Vec::new(),
-            ends: [CurveEnd::Closed, CurveEnd::Closed],
-            seed: (0.0, 0.0),
-        }
-    }
-
-    const UNIT: Window = Window {
-        first: [0.0, 1.0],
-        second: [0.0, 1.0],
-    };
+    use crate::plane::fixtures::{curve, UNIT};
 
     #[test]
     fn a_diagonal_and_a_circle_cut_the_square_into_four() {
@@ -199,6 +190,7 @@ mod tests {
             rows: 89,
             narrowest: None,
             unresolved: None,
+            unresolved_count: 0,
         };
         let r = Raster::new(UNIT, &atlas, &size);
         assert_eq!(r.count, 4);

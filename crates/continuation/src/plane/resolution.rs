@@ -18,6 +18,13 @@
 //! holds a whole cell in every row once `w |c| + h |s| <= g / 2`, `(c, s)` the
 //! chord's direction, `w x h` the cell), on top of the base raster, within a cap
 //! on the cells; a channel the cap cannot resolve is reported.
+//!
+//! A wedge is resolved where its walls are known best, on the lines the map
+//! studied: between each two neighbouring crossings of a seed or check line,
+//! the band there (its walls' slopes at the crossings) is a channel too. So
+//! every region a line's 1-D study finds holds whole cells where the line
+//! crosses it, however near the wedge's point (a band that narrows to a cusp
+//! beyond the line, say), and the raster names it there.
 
 use super::atlas::Atlas;
 use super::walls::{walls, Wall};
@@ -69,45 +76,53 @@ pub struct Resolution {
     pub columns: usize,
     /// Cells along the second parameter.
     pub rows: usize,
-    /// The narrowest channel narrower than the base raster resolves (it set
-    /// the resolution), if any.
+    /// The narrowest channel the raster resolves and the base raster did not
+    /// (it set the resolution), if any.
     pub narrowest: Option<Channel>,
     /// The narrowest channel the cap on cells leaves unresolved, if any.
     pub unresolved: Option<Channel>,
+    /// How many channels the cap leaves unresolved (a band is counted once
+    /// on each side it is measured from, and once more where a line crosses
+    /// it).
+    pub unresolved_count: usize,
 }
 
 impl Resolution {
-    /// The raster for the walls of `atlas` in `window`: `base` `[columns, rows]` at least, each axis
-    /// refined as the channels ask, at most `max_cells` cells in all (when
-    /// the channels ask for more, both axes are scaled back by one factor, not
-    /// below `base`).
+    /// The raster for the walls of `atlas` in `window`: `base` `[columns, rows]` at
+    /// least, each axis refined as the channels ask, widest channel first, at
+    /// most `max_cells` cells in all: a channel that would take the raster past
+    /// the cap is left unresolved, and the narrower ones after it are still
+    /// resolved where they fit (a band a millionth of the window wide does not
+    /// coarsen the rest).
     pub fn of(window: Window, atlas: &Atlas, base: [usize; 2], max_cells: usize) -> Self {
-        let channels = channels(&walls(window, atlas), base);
-        let mut need = base.map(|b| b as f64);
-        for c in &channels {
-            let n = c.needs();
-            need = [need[0].max(n[0]), need[1].max(n[1])];
-        }
-        let [mut columns, mut rows] = need.map(|n| n.ceil() as usize);
+        let mut channels = channels(&walls(window, atlas), base);
+        channels.extend(line_gaps(window, atlas));
+        channels.sort_by(|a, b| b.width.total_cmp(&a.width));
         let cap = max_cells.max(base[0] * base[1]);
-        if columns * rows > cap {
-            let f = (cap as f64 / (columns * rows) as f64).sqrt();
-            columns = ((columns as f64 * f) as usize).max(base[0]);
-            rows = (cap / columns).max(base[1]);
-            columns = (cap / rows).max(base[0]);
+        let [mut columns, mut rows] = base;
+        for c in &channels {
+            let [n, m] = c.needs().map(|n| n.ceil() as usize);
+            let (n, m) = (columns.max(n), rows.max(m));
+            if n.saturating_mul(m) <= cap {
+                (columns, rows) = (n, m);
+            }
         }
-        let narrowest = |resolved: &dyn Fn(&Channel) -> bool| {
+        let narrowest = |keep: &dyn Fn(&Channel) -> bool| {
             channels
                 .iter()
-                .filter(|c| !resolved(c))
+                .filter(|c| keep(c))
                 .min_by(|a, b| a.width.total_cmp(&b.width))
                 .copied()
         };
         Self {
             columns,
             rows,
-            narrowest: narrowest(&|c| c.resolved(base[0], base[1])),
-            unresolved: narrowest(&|c| c.resolved(columns, rows)),
+            narrowest: narrowest(&|c| c.resolved(columns, rows) && !c.resolved(base[0], base[1])),
+            unresolved: narrowest(&|c| !c.resolved(columns, rows)),
+            unresolved_count: channels
+                .iter()
+                .filter(|c| !c.resolved(columns, rows))
+                .count(),
         }
     }
 }
@@ -132,9 +147,9 @@ fn channels(walls: &[Wall], base: [usize; 2]) -> Vec<Channel> {
                 false => usize::try_from(j).ok().filter(|&j| j < n),
             }
         };
-        for side in 0..2 {
-            for i in 0..n {
-                let Some(c) = chords[i][side] else { continue };
+        for side in [0, 1] {
+            for (i, here) in chords.iter().enumerate() {
+                let Some(c) = here[side] else { continue };
                 // Past an open wall's end (where a band may be widest, at the
                 // window's edge) there is nothing to compare with.
                 let end = |j: usize| !wall.closed && (j == 0 || j + 1 == n);
@@ -151,6 +166,76 @@ fn channels(walls: &[Wall], base: [usize; 2]) -> Vec<Channel> {
         }
     }
     channels
+}
+
+/// The band between each two neighbouring crossings of each line by the
+/// curves of `atlas`, as a channel: a straight band of the crossings' gap `g`
+/// along the first parameter and the steeper of its walls' slopes `c`
+/// (`d first / d second`, unit coordinates) is `g / sqrt(1 + c^2)` wide across
+/// `(1, c) / sqrt(1 + c^2)`, so it asks for `ACROSS / g` columns and
+/// `ACROSS |c| / g` rows.
+fn line_gaps(window: Window, atlas: &Atlas) -> Vec<Channel> {
+    // Per line: (unit first, unit second, |slope|) of each crossing.
+    type Crossings = Vec<(f64, f64, f64)>;
+    let mut lines: Vec<(f64, Crossings)> = Vec::new();
+    for curve in &atlas.curves {
+        let path: Vec<[f64; 2]> = curve
+            .points
+            .iter()
+            .map(|p| window.unit(p.first, p.second))
+            .collect();
+        for c in &curve.crossings {
+            let [x, y] = window.unit(c.first, c.line);
+            let Some(slope) = slope_at(&path, [x, y]) else {
+                continue;
+            };
+            match lines.iter_mut().find(|(line, _)| *line == c.line) {
+                Some((_, xs)) => xs.push((x, y, slope)),
+                None => lines.push((c.line, vec![(x, y, slope)])),
+            }
+        }
+    }
+    let mut gaps = Vec::new();
+    for (_, mut xs) in lines {
+        xs.sort_by(|a, b| a.0.total_cmp(&b.0));
+        for pair in xs.windows(2) {
+            let ((x0, y, c0), (x1, _, c1)) = (pair[0], pair[1]);
+            let g = x1 - x0;
+            if g <= 0.0 {
+                continue;
+            }
+            let c = c0.max(c1);
+            let norm = c.hypot(1.0);
+            gaps.push(Channel {
+                width: g / norm,
+                direction: [1.0 / norm, c / norm],
+                at: [0.5 * (x0 + x1), y],
+            });
+        }
+    }
+    gaps
+}
+
+/// `|d first / d second|` of the segment of `path` through `p` (the one
+/// nearest it that spans its second parameter), `None` where that segment is
+/// level (the line touches the curve at a turn there).
+fn slope_at(path: &[[f64; 2]], p: [f64; 2]) -> Option<f64> {
+    let spans = |a: &[f64; 2], b: &[f64; 2]| (a[1] - p[1]) * (b[1] - p[1]) <= 0.0;
+    let distance = |a: &[f64; 2], b: &[f64; 2]| {
+        let t = if a[1] == b[1] {
+            0.5
+        } else {
+            (p[1] - a[1]) / (b[1] - a[1])
+        };
+        (a[0] + t * (b[0] - a[0]) - p[0]).abs()
+    };
+    let (a, b) = path
+        .windows(2)
+        .map(|w| (w[0], w[1]))
+        .filter(|(a, b)| spans(a, b))
+        .min_by(|(a, b), (c, d)| distance(a, b).total_cmp(&distance(c, d)))?;
+    let dy = b[1] - a[1];
+    (dy != 0.0).then(|| ((b[0] - a[0]) / dy).abs())
 }
 
 /// The cumulative length of `wall` at each vertex, and its whole length.
@@ -309,4 +394,90 @@ fn dot(a: [f64; 2], b: [f64; 2]) -> f64 {
 fn unit(a: [f64; 2]) -> Option<[f64; 2]> {
     let n = a[0].hypot(a[1]);
     (n > 0.0).then(|| [a[0] / n, a[1] / n])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::plane::fixtures::{open_curve, UNIT};
+    use crate::plane::Raster;
+
+    /// A vertical curve at `x` across the unit square, crossing the line 0.5.
+    fn vertical(x: f64) -> crate::plane::Boundary {
+        let points: Vec<(f64, f64)> = (0..=10).map(|k| (x, f64::from(k) / 10.0)).collect();
+        open_curve(&points, &[0.5])
+    }
+
+    fn atlas(curves: Vec<crate::plane::Boundary>) -> Atlas {
+        Atlas {
+            curves,
+            codim2: Vec::new(),
+            failures: Vec::new(),
+        }
+    }
+
+    #[test]
+    fn a_band_narrower_than_a_cell_refines_the_columns_until_it_holds_whole_cells() {
+        let a = atlas(vec![vertical(0.5), vertical(0.503)]);
+        let r = Resolution::of(UNIT, &a, [100, 100], 10_000_000);
+        // Five cells across its width 0.003; nothing asks for more rows.
+        assert!(r.columns >= 1666 && r.columns <= 1668, "{r:?}");
+        assert_eq!(r.rows, 100);
+        let narrowest = r.narrowest.expect("the band set the resolution");
+        assert!((narrowest.width - 0.003).abs() < 1e-9, "{narrowest:?}");
+        assert_eq!(r.unresolved, None);
+        // The band is a solid region of the raster, apart from both sides.
+        let raster = Raster::new(UNIT, &a, &r);
+        let band = raster.component_at(0.5015, 0.3).expect("a free cell");
+        assert_ne!(raster.component_at(0.4, 0.3), Some(band));
+        assert_ne!(raster.component_at(0.6, 0.3), Some(band));
+        assert!(raster.solid()[band]);
+        // On the base raster there is no such region.
+        let base = Resolution {
+            columns: 100,
+            rows: 100,
+            ..r
+        };
+        let coarse = Raster::new(UNIT, &a, &base);
+        assert_eq!(coarse.count, 2);
+    }
+
+    #[test]
+    fn a_band_past_the_cap_is_reported_and_leaves_the_wider_one_resolved() {
+        let a = atlas(vec![vertical(0.5), vertical(0.503), vertical(0.503_001)]);
+        let r = Resolution::of(UNIT, &a, [100, 100], 1_000_000);
+        assert!(
+            r.columns >= 1666 && r.columns * r.rows <= 1_000_000,
+            "{r:?}"
+        );
+        let unresolved = r.unresolved.expect("the 1e-6 band");
+        assert!((unresolved.width - 1e-6).abs() < 1e-9, "{unresolved:?}");
+        assert!(r.unresolved_count >= 1);
+        assert!((r.narrowest.unwrap().width - 0.003).abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_wedge_is_resolved_where_a_line_crosses_it() {
+        // Two curves from one point at the bottom edge, 0.004 apart at the
+        // line 0.5 and 0.008 at the top edge: no double normal has a maximum
+        // inside, and the line's gap sets the columns.
+        let side = |s: f64| -> crate::plane::Boundary {
+            let points: Vec<(f64, f64)> = (0..=20)
+                .map(|k| {
+                    let y = f64::from(k) / 20.0;
+                    (0.5 + s * 0.004 * y, y)
+                })
+                .collect();
+            open_curve(&points, &[0.5])
+        };
+        let a = atlas(vec![side(-1.0), side(1.0)]);
+        let r = Resolution::of(UNIT, &a, [100, 100], 10_000_000);
+        assert!(r.columns >= 1250, "{r:?}");
+        let raster = Raster::new(UNIT, &a, &r);
+        let wedge = raster
+            .component_at(0.5, 0.5)
+            .expect("a free cell on the line");
+        assert_eq!(raster.component_at(0.5, 0.9), Some(wedge));
+        assert!(raster.solid()[wedge]);
+    }
 }

@@ -121,6 +121,8 @@ pub struct RasterRecord {
     pub rows: usize,
     pub narrowest: Option<BandRecord>,
     pub unresolved: Option<BandRecord>,
+    /// How many bands the cap left unresolved (see `Resolution`).
+    pub unresolved_bands: usize,
 }
 
 /// A band between curves at its widest: its width in units of the window's
@@ -149,6 +151,7 @@ impl RasterRecord {
             rows: r.rows,
             narrowest: r.narrowest.as_ref().map(band),
             unresolved: r.unresolved.as_ref().map(band),
+            unresolved_bands: r.unresolved_count,
         }
     }
 }
@@ -168,10 +171,11 @@ impl Outcome for RegionMapStudy {
             r.columns,
             r.rows
         );
-        if let Some(band) = RasterRecord::of(self).unresolved {
+        let record = RasterRecord::of(self);
+        if let Some(band) = record.unresolved {
             summary.push_str(&format!(
-                "; warning: a band between curves {:.2e} of the window wide at ({:.5}, {:.5}) is narrower than region_map.max_cells resolves",
-                band.width, band.x, band.y
+                "; warning: {} band(s) between curves narrower than region_map.max_cells resolves, the narrowest {:.2e} of the window wide at ({:.5}, {:.5})",
+                record.unresolved_bands, band.width, band.x, band.y
             ));
         }
         summary

@@ -232,6 +232,9 @@ fn plane_regions(raster: &Raster, lines: &[LineStudy]) -> Vec<PlaneRegion> {
             }
         }
     }
+    // Components no line crosses are left out when they are slivers (no 3 x 3
+    // block of cells: a piece of a wedge's tip, see `Raster::solid`).
+    let solid = raster.solid();
     // Per component, its cells.
     let mut cells: Vec<Vec<(usize, usize)>> = vec![Vec::new(); raster.count];
     for (index, cell) in raster.cells.iter().enumerate() {
@@ -255,7 +258,7 @@ fn plane_regions(raster: &Raster, lines: &[LineStudy]) -> Vec<PlaneRegion> {
                     d(p).total_cmp(&d(q))
                 })
                 .map_or((0.0, 0.0), |&(i, j)| raster.centre(i, j));
-            if seen[k].is_empty() && cells.len() < SLIVER {
+            if seen[k].is_empty() && !solid[k] {
                 return None;
             }
             // The structure most of the lines' cells in it have (a line that misses
@@ -292,11 +295,6 @@ fn plane_regions(raster: &Raster, lines: &[LineStudy]) -> Vec<PlaneRegion> {
         })
         .collect()
 }
-
-/// Components of fewer cells that no line crosses are left out: slivers between
-/// curves closer than a cell (in a wedge where two curves meet), walled off by
-/// the raster itself.
-const SLIVER: usize = 10;
 
 /// The order of a paper region name (I-VI).
 fn roman(name: &str) -> usize {
