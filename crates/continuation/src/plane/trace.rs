@@ -99,6 +99,11 @@ pub(crate) struct Walk<'s, P> {
     problem: PhantomData<P>,
 }
 
+/// A torus curve within this `|sin theta|` of a strong resonance has reached
+/// it (theta grows as the square root of the distance from a 1:1 point, so
+/// the point is within about 1e-6 of it along the curve).
+const RESONANCE: f64 = 1e-3;
+
 impl<P: BoundaryProblem> Branch for Walk<'_, P> {
     type Problem = P;
     type Value = BoundaryPoint;
@@ -123,7 +128,10 @@ impl<P: BoundaryProblem> Branch for Walk<'_, P> {
         // At a strong resonance the critical pair turns real: past it the
         // pencil's singular pair is the mirror of the curve already walked (beta
         // of the other sign). The torus system is singular there, so the point
-        // cannot be located by bisection: the curve ends at its last point before.
+        // cannot be located by bisection: the curve ends at its last point
+        // before. A curve that comes at the resonance tangentially (along a
+        // fold curve) stalls short of the sign change, its steps shrinking as
+        // the system turns singular: within RESONANCE of it, it has arrived.
         if let (
             Measure::Torus {
                 angle,
@@ -132,13 +140,17 @@ impl<P: BoundaryProblem> Branch for Walk<'_, P> {
             Measure::Torus { resonance: s, .. },
         ) = (b.measure, a.measure)
         {
-            if r * s < 0.0 {
+            let (at, point) = match (r * s < 0.0, s.abs() < RESONANCE) {
+                (true, _) => (true, *b),
+                (false, near) => (near, *a),
+            };
+            if at {
                 let kind = if angle.cos() > 0.0 {
                     Codim2Kind::Resonance1To1
                 } else {
                     Codim2Kind::Resonance1To2
                 };
-                let found = Some(Found::Resonance(kind, *b));
+                let found = Some(Found::Resonance(kind, point));
                 return Some(Stop { end, found });
             }
         }
