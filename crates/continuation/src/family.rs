@@ -42,6 +42,18 @@ pub trait SystemFamily: Sync {
         *sys = self.statics(lambda)?;
         Ok(())
     }
+
+    /// Turns `sys`, a system of this family at another parameter (or of its
+    /// [`SystemFamily::statics`]), into `system(lambda)`, bit for bit. A model
+    /// whose system changes with the parameter in numbers only, its mass
+    /// aside, sets them in place ([`PolynomialSystem::set_statics`],
+    /// [`PolynomialSystem::set_dynamics`]) and saves building a system, and
+    /// inverting its mass, at each parameter value a cycle corrector
+    /// evaluates. By default a new one.
+    fn update_system(&self, lambda: f64, sys: &mut PolynomialSystem) -> Result<(), FamilyError> {
+        *sys = self.system(lambda)?;
+        Ok(())
+    }
 }
 
 impl<F: Fn(f64) -> Result<PolynomialSystem, FamilyError> + Sync> SystemFamily for F {

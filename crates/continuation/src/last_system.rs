@@ -14,7 +14,9 @@ pub(crate) struct LastSystem(Option<(f64, PolynomialSystem)>);
 
 impl LastSystem {
     /// The system of `family` at `lambda`: the kept one if it is at exactly this
-    /// parameter, else a new one. Give it back with [`LastSystem::keep`].
+    /// parameter, else the kept one updated in place
+    /// ([`SystemFamily::update_system`]), else a new one. Give it back with
+    /// [`LastSystem::keep`].
     pub(crate) fn take<F: SystemFamily + ?Sized>(
         &mut self,
         family: &F,
@@ -22,7 +24,11 @@ impl LastSystem {
     ) -> Result<PolynomialSystem, ProblemError> {
         match self.0.take() {
             Some((at, sys)) if at.to_bits() == lambda.to_bits() => Ok(sys),
-            _ => Ok(family.system(lambda)?),
+            Some((_, mut sys)) => {
+                family.update_system(lambda, &mut sys)?;
+                Ok(sys)
+            }
+            None => Ok(family.system(lambda)?),
         }
     }
 

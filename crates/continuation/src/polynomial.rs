@@ -218,8 +218,49 @@ impl PolynomialSystem {
                 }
             }
         }
-        if self.inverted.is_some() {
-            self.inverted = Inverted::of(&self.mass, &self.damping, &self.stiffness);
+        if let Some(inverted) = &mut self.inverted {
+            inverted.set_products(&self.damping, &self.stiffness);
+        }
+        Ok(())
+    }
+
+    /// Sets the damping `C` (row-major `N x N`), the forcing amplitudes `F` and
+    /// frequency `Omega` of this system in place: with [`set_statics`], every
+    /// number but the mass, for a model whose mass does not change with the
+    /// parameter (see [`crate::family::SystemFamily::update_system`]). The result
+    /// is, bit for bit, the system built anew with these numbers; `M^-1 C` is
+    /// recomputed when the system has a first-order form.
+    ///
+    /// Fails, leaving the system as it was, when a size does not match.
+    ///
+    /// [`set_statics`]: PolynomialSystem::set_statics
+    pub fn set_dynamics(
+        &mut self,
+        damping: &[f64],
+        forcing: &[f64],
+        forcing_frequency: f64,
+    ) -> Result<(), PolynomialError> {
+        let n = self.dofs();
+        let sizes = [
+            ("damping", damping.len(), n * n),
+            ("forcing", forcing.len(), n),
+        ];
+        for (what, got, expected) in sizes {
+            if got != expected {
+                return Err(PolynomialError::Size {
+                    what,
+                    got,
+                    expected,
+                });
+            }
+        }
+        for (k, &v) in damping.iter().enumerate() {
+            self.damping[(k / n, k % n)] = v;
+        }
+        self.forcing.copy_from_slice(forcing);
+        self.forcing_frequency = forcing_frequency;
+        if let Some(inverted) = &mut self.inverted {
+            inverted.set_products(&self.damping, &self.stiffness);
         }
         Ok(())
     }
@@ -458,19 +499,28 @@ impl Inverted {
                 minv[i * n + j] = v;
             }
         }
-        let times = |b: &Mat<f64>| -> Vec<f64> {
-            (0..n * n)
-                .map(|k| {
-                    let (i, j) = (k / n, k % n);
-                    (0..n).map(|l| minv[i * n + l] * b[(l, j)]).sum()
-                })
-                .collect()
-        };
-        Some(Self {
-            minv_k: times(stiffness),
-            minv_c: times(damping),
+        let mut inverted = Self {
             minv,
-        })
+            minv_k: vec![0.0; n * n],
+            minv_c: vec![0.0; n * n],
+        };
+        inverted.set_products(damping, stiffness);
+        Some(inverted)
+    }
+
+    /// Recomputes `M^-1 K` and `M^-1 C` in place from the kept `M^-1`, for a
+    /// system whose mass is unchanged.
+    fn set_products(&mut self, damping: &Mat<f64>, stiffness: &Mat<f64>) {
+        let n = damping.nrows();
+        let minv = &self.minv;
+        let times = |b: &Mat<f64>, out: &mut [f64]| {
+            for (k, o) in out.iter_mut().enumerate() {
+                let (i, j) = (k / n, k % n);
+                *o = (0..n).map(|l| minv[i * n + l] * b[(l, j)]).sum();
+            }
+        };
+        times(stiffness, &mut self.minv_k);
+        times(damping, &mut self.minv_c);
     }
 }
 

@@ -2,7 +2,7 @@
 //! contact stiffness at the fixed point, the same damping ratio on every undamped
 //! mode. Because K_el depends on the fixed point, C changes with the parameters.
 
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, Matrix2};
 use thiserror::Error;
 
 /// Why no modal damping matrix could be built.
@@ -55,6 +55,46 @@ pub fn modal_damping(
     Ok((&c + c.transpose()) * 0.5)
 }
 
+/// [`modal_damping`] of two degrees of freedom in closed form, with no
+/// eigenvectors: with `S = M^-1/2 K_el M^-1/2 = V diag(w_i^2) V^T` and
+/// `N = M^-1/2 V`, (63) is `C = 2 zeta M^1/2 S^1/2 M^1/2`, and the square root of
+/// a 2 x 2 positive definite `S` is `(S + sqrt(det S) I) / sqrt(tr S + 2 sqrt(det S))`
+/// (Cayley-Hamilton), so `C = 2 zeta (K_el + sqrt(det S) M) / sqrt(tr S + 2 sqrt(det S))`,
+/// symmetric by construction. The joint's linearization builds one at every
+/// parameter value a corrector evaluates.
+pub fn modal_damping2(
+    mass: &Matrix2<f64>,
+    elastic: &Matrix2<f64>,
+    zeta: f64,
+) -> Result<Matrix2<f64>, DampingError> {
+    let (m1, m2) = (mass[(0, 0)], mass[(1, 1)]);
+    if mass[(0, 1)] != 0.0 || mass[(1, 0)] != 0.0 || m1 <= 0.0 || m2 <= 0.0 {
+        return Err(DampingError::Mass);
+    }
+    // K_el symmetrized, and S = M^-1/2 K_el M^-1/2.
+    let k12 = 0.5 * (elastic[(0, 1)] + elastic[(1, 0)]);
+    let (s11, s22, s12) = (
+        elastic[(0, 0)] / m1,
+        elastic[(1, 1)] / m2,
+        k12 / (m1 * m2).sqrt(),
+    );
+    let (trace, det) = (s11 + s22, s11 * s22 - s12 * s12);
+    let smallest = 0.5 * (trace - (trace * trace - 4.0 * det).max(0.0).sqrt());
+    if smallest <= 0.0 || !smallest.is_finite() {
+        return Err(DampingError::NotPositiveDefinite { smallest });
+    }
+    // M^1/2 (S + sqrt(det S) I) M^1/2 = K_el + sqrt(det S) M.
+    let d = det.sqrt();
+    let scale = 2.0 * zeta / (trace + 2.0 * d).sqrt();
+    let c12 = scale * k12;
+    Ok(Matrix2::new(
+        scale * (elastic[(0, 0)] + d * m1),
+        c12,
+        c12,
+        scale * (elastic[(1, 1)] + d * m2),
+    ))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -79,6 +119,34 @@ mod tests {
             let ratio = -l.re / l.norm();
             assert!((ratio - zeta).abs() < 1e-12, "{l}");
         }
+    }
+
+    /// The closed form against the eigenvector construction, on stiffnesses
+    /// from nearly equal to widely separated modal frequencies.
+    #[test]
+    fn the_two_dof_closed_form_is_the_modal_construction() {
+        let mass = Matrix2::new(1.0, 0.0, 0.0, 1.0 / 3.0);
+        for k in [
+            [4.0, 0.7, 0.7, 1.3],
+            [1.0, 0.0, 0.0, 1.0 / 3.0 + 1e-9],
+            [250.0, -1.0, -1.0, 0.02],
+            [1.3, 0.45, 0.4, 0.6],
+        ] {
+            let elastic = Matrix2::new(k[0], k[1], k[2], k[3]);
+            let closed = modal_damping2(&mass, &elastic, 0.05).unwrap();
+            let dynamic = |m: &Matrix2<f64>| DMatrix::from_fn(2, 2, |i, j| m[(i, j)]);
+            let modal = modal_damping(&dynamic(&mass), &dynamic(&elastic), 0.05).unwrap();
+            let error = (0..2)
+                .flat_map(|i| (0..2).map(move |j| (i, j)))
+                .map(|(i, j)| (closed[(i, j)] - modal[(i, j)]).abs())
+                .fold(0.0, f64::max);
+            assert!(error < 1e-13 * modal.norm(), "{k:?}: {closed} vs {modal}");
+        }
+        let indefinite = Matrix2::new(1.0, 2.0, 2.0, 1.0);
+        assert!(matches!(
+            modal_damping2(&mass, &indefinite, 0.05),
+            Err(DampingError::NotPositiveDefinite { .. })
+        ));
     }
 
     #[test]

@@ -194,12 +194,28 @@ impl SystemFamily for JointFamily {
         // evaluated point).
         let sys = match self.coordinates {
             Coordinates::Absolute => motion::absolute(&p),
-            Coordinates::Relative => FixedPoint::newton_from_approximation(&p)
-                .map_err(ModelError::from)
-                .and_then(|fp| Linearization::around(&p, fp))
-                .and_then(|lin| motion::relative_at(&p, &lin)),
+            Coordinates::Relative => {
+                relative_linearization(&p).and_then(|lin| motion::relative_at(&p, &lin))
+            }
         };
         sys.map_err(|e| FamilyError {
+            lambda,
+            message: e.to_string(),
+        })
+    }
+
+    /// The relative system is set in place ([`motion::set_relative_at`]): a
+    /// cycle corrector asks for it at two or three parameter values a Newton
+    /// step. The absolute system is built anew.
+    fn update_system(&self, lambda: f64, sys: &mut PolynomialSystem) -> Result<(), FamilyError> {
+        let p = self.params(lambda);
+        let updated = match self.coordinates {
+            Coordinates::Absolute => motion::absolute(&p).map(|new| *sys = new),
+            Coordinates::Relative => {
+                relative_linearization(&p).and_then(|lin| motion::set_relative_at(&p, &lin, sys))
+            }
+        };
+        updated.map_err(|e| FamilyError {
             lambda,
             message: e.to_string(),
         })
@@ -236,6 +252,15 @@ impl SystemFamily for JointFamily {
             }
         }
     }
+}
+
+/// The linearization the relative form is taken about: the fixed point by Newton
+/// from the approximation alone (its uniqueness is checked where the
+/// equilibrium branch is computed, in absolute form).
+fn relative_linearization(p: &NormalizedParams) -> Result<Linearization, ModelError> {
+    FixedPoint::newton_from_approximation(p)
+        .map_err(ModelError::from)
+        .and_then(|fp| Linearization::around(p, fp))
 }
 
 /// The 2-DOF traveling joint with two parameters varied: the plane in which a

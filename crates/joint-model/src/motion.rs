@@ -131,16 +131,12 @@ pub fn relative_at(
     p: &NormalizedParams,
     lin: &Linearization,
 ) -> Result<PolynomialSystem, ModelError> {
-    let s = p.stiffness;
     let [z1, z2] = lin.fixed_point.z;
-    let mut terms = vec![
-        term(0, 15.0 * s * z1, &[2, 0]),
-        term(0, 10.0 * s * z2, &[1, 1]),
-        term(0, 5.0 * s * z1, &[0, 2]),
-        term(1, 5.0 * s * z2, &[2, 0]),
-        term(1, 10.0 * s * z1, &[1, 1]),
-        term(1, 3.0 * s * z2, &[0, 2]),
-    ];
+    let s = p.stiffness;
+    let mut terms: Vec<Monomial> = SHIFT_QUADRATIC
+        .into_iter()
+        .map(|(eq, c, z, powers)| term(eq, c * s * [z1, z2][z], &powers))
+        .collect();
     terms.extend(contact_cubic(s, 2));
     PolynomialSystem::new(
         dense(&lin.mass),
@@ -148,10 +144,60 @@ pub fn relative_at(
         dense(&lin.stiffness),
         terms,
         vec![0.0; 2],
-        vec![-p.q * p.fy * p.eps, -p.q * p.fa() * p.eps],
+        relative_forcing(p).to_vec(),
         p.omega,
     )
     .map_err(polynomial_error)
+}
+
+/// Sets `sys`, a system of [`relative_at`] at other parameters, to
+/// `relative_at(p, lin)` in place, bit for bit: the damping, the stiffness,
+/// the coefficients of the quadratic terms (the cubic's are constant unless
+/// the contact stiffness is the parameter) and the forcing change with the
+/// parameters, the mass and the terms' powers do not. A system of another mass
+/// (the mass ratio varied) or shape is built anew.
+pub fn set_relative_at(
+    p: &NormalizedParams,
+    lin: &Linearization,
+    sys: &mut PolynomialSystem,
+) -> Result<(), ModelError> {
+    let same_mass = sys.mass().nrows() == 2
+        && (0..2).all(|i| (0..2).all(|j| sys.mass()[(i, j)] == lin.mass[(i, j)]));
+    let terms = SHIFT_QUADRATIC.len() + CONTACT_CUBIC.len();
+    if !same_mass || sys.terms().len() != terms || sys.first_order().is_none() {
+        *sys = relative_at(p, lin)?;
+        return Ok(());
+    }
+    let [z1, z2] = lin.fixed_point.z;
+    let s = p.stiffness;
+    let mut coefficients = [0.0; SHIFT_QUADRATIC.len() + CONTACT_CUBIC.len()];
+    let (quadratic, cubic) = coefficients.split_at_mut(SHIFT_QUADRATIC.len());
+    for (c, (_, factor, z, _)) in quadratic.iter_mut().zip(SHIFT_QUADRATIC) {
+        *c = factor * s * [z1, z2][z];
+    }
+    for (c, (_, factor, _)) in cubic.iter_mut().zip(CONTACT_CUBIC) {
+        *c = s * factor;
+    }
+    let row_major = |m: &nalgebra::Matrix2<f64>| [m[(0, 0)], m[(0, 1)], m[(1, 0)], m[(1, 1)]];
+    sys.set_statics(&row_major(&lin.stiffness), &coefficients, &[0.0; 2])
+        .and_then(|()| sys.set_dynamics(&row_major(&lin.damping), &relative_forcing(p), p.omega))
+        .map_err(polynomial_error)
+}
+
+/// The quadratic terms the shift to the fixed point `z~` makes of the cubic:
+/// `(equation, factor, k, powers)`, the coefficient `factor s z~_k`.
+const SHIFT_QUADRATIC: [(usize, f64, usize, [u8; 2]); 6] = [
+    (0, 15.0, 0, [2, 0]),
+    (0, 10.0, 1, [1, 1]),
+    (0, 5.0, 0, [0, 2]),
+    (1, 5.0, 1, [2, 0]),
+    (1, 10.0, 0, [1, 1]),
+    (1, 3.0, 1, [0, 2]),
+];
+
+/// The forcing amplitudes `-Q (fy, fa) eps` of (32).
+fn relative_forcing(p: &NormalizedParams) -> [f64; 2] {
+    [-p.q * p.fy * p.eps, -p.q * p.fa() * p.eps]
 }
 
 /// The equilibrium `(z1, z2, z3)` of the 3-DOF system (27).

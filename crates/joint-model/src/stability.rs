@@ -2,9 +2,9 @@
 //! u = 0, its characteristic polynomial (40)-(41), the four eigenvalues,
 //! Routh-Hurwitz (43) and the classification of the loss of stability.
 
-use nalgebra::{Complex, DMatrix, Matrix2, Matrix4};
+use nalgebra::{Complex, Matrix2, Matrix4};
 
-use crate::damping::modal_damping;
+use crate::damping::modal_damping2;
 use crate::error::ModelError;
 use crate::fixed_point::FixedPoint;
 use crate::params::NormalizedParams;
@@ -55,13 +55,12 @@ impl Linearization {
     pub fn around(p: &NormalizedParams, fixed_point: FixedPoint) -> Result<Self, ModelError> {
         let mass = Matrix2::new(p.m1, 0.0, 0.0, p.m2);
         let elastic = stiffness::elastic(p, fixed_point.z);
-        let c = modal_damping(&to_dynamic(&mass), &to_dynamic(&elastic), p.zeta)?;
         Ok(Self {
             fixed_point,
             mass,
             elastic,
             stiffness: elastic + stiffness::cutting(p),
-            damping: Matrix2::new(c[(0, 0)], c[(0, 1)], c[(1, 0)], c[(1, 1)]),
+            damping: modal_damping2(&mass, &elastic, p.zeta)?,
         })
     }
 
@@ -131,10 +130,6 @@ impl Linearization {
             Stability::Stable
         }
     }
-}
-
-fn to_dynamic(m: &Matrix2<f64>) -> DMatrix<f64> {
-    DMatrix::from_fn(2, 2, |i, j| m[(i, j)])
 }
 
 #[cfg(test)]

@@ -187,6 +187,14 @@ impl<F: SystemFamily + ?Sized> Problem for PeriodicProblem<'_, F> {
     ) -> Result<(), ProblemError> {
         let m = self.reference.len();
         let n = self.dim();
+        // The parameter derivative first: its residuals at lambda +- h take the
+        // kept system there in place (`SystemFamily::update_system`), and the
+        // Jacobian's takes it back to lambda; the buffer goes back into `self`
+        // before an error is returned.
+        let mut scratch = std::mem::take(&mut self.aux);
+        let derivative = parameter_derivative(self, x, lambda, jl, &mut scratch[..n]);
+        self.aux = scratch;
+        derivative?;
         let sys = self.take_system(lambda)?;
         let omega = self.omega(&sys, x);
         {
@@ -211,11 +219,7 @@ impl<F: SystemFamily + ?Sized> Problem for PeriodicProblem<'_, F> {
             jx[(m, m)] = 0.0;
             self.phase_gradient = grad;
         }
-        // The buffer goes back into `self` before an error is returned.
-        let mut scratch = std::mem::take(&mut self.aux);
-        let derivative = parameter_derivative(self, x, lambda, jl, &mut scratch[..n]);
-        self.aux = scratch;
         self.keep(lambda, sys);
-        derivative
+        Ok(())
     }
 }
