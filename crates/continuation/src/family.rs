@@ -49,7 +49,8 @@ pub trait SystemFamily: Sync {
     /// aside, sets them in place ([`PolynomialSystem::set_statics`],
     /// [`PolynomialSystem::set_dynamics`]) and saves building a system, and
     /// inverting its mass, at each parameter value a cycle corrector
-    /// evaluates. By default a new one.
+    /// evaluates. By default a new one. On an error `sys` may be left half
+    /// set: the caller drops it.
     fn update_system(&self, lambda: f64, sys: &mut PolynomialSystem) -> Result<(), FamilyError> {
         *sys = self.system(lambda)?;
         Ok(())

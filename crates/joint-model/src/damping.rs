@@ -55,8 +55,8 @@ pub fn modal_damping(
     Ok((&c + c.transpose()) * 0.5)
 }
 
-/// [`modal_damping`] of two degrees of freedom in closed form, with no
-/// eigenvectors: with `S = M^-1/2 K_el M^-1/2 = V diag(w_i^2) V^T` and
+/// [`modal_damping`] of two degrees of freedom (`mass` diagonal and positive)
+/// in closed form, with no eigenvectors: with `S = M^-1/2 K_el M^-1/2 = V diag(w_i^2) V^T` and
 /// `N = M^-1/2 V`, (63) is `C = 2 zeta M^1/2 S^1/2 M^1/2`, and the square root of
 /// a 2 x 2 positive definite `S` is `(S + sqrt(det S) I) / sqrt(tr S + 2 sqrt(det S))`
 /// (Cayley-Hamilton), so `C = 2 zeta (K_el + sqrt(det S) M) / sqrt(tr S + 2 sqrt(det S))`,
@@ -79,8 +79,11 @@ pub fn modal_damping2(
         k12 / (m1 * m2).sqrt(),
     );
     let (trace, det) = (s11 + s22, s11 * s22 - s12 * s12);
-    let smallest = 0.5 * (trace - (trace * trace - 4.0 * det).max(0.0).sqrt());
-    if smallest <= 0.0 || !smallest.is_finite() {
+    // The eigenvalues of S: the larger without cancellation, the smaller as
+    // det / larger.
+    let larger = 0.5 * (trace + (trace * trace - 4.0 * det).max(0.0).sqrt());
+    let smallest = if larger > 0.0 { det / larger } else { larger };
+    if !(det > 0.0 && trace > 0.0 && smallest.is_finite()) {
         return Err(DampingError::NotPositiveDefinite { smallest });
     }
     // M^1/2 (S + sqrt(det S) I) M^1/2 = K_el + sqrt(det S) M.

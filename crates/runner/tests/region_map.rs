@@ -4,8 +4,8 @@
 //! on a traced curve of that kind within 1e-6 in xc (crossings.csv, located on
 //! the curves by bisection), every traced crossing of the line is one the study
 //! finds, and each of the study's regions is a named region of the plane with the
-//! same structure. The one seed line leaves a region uncrossed (IV, above it),
-//! which gets a 1-D line of its own (in region_lines.csv) and its name from it.
+//! same structure. A region no seed or check line crosses gets a 1-D line of
+//! its own (in region_lines.csv) at its own y.
 //! The line yc = 1.75 crosses a band between two branches of a fold curve
 //! 0.0037 wide in xc, narrower than a cell of the map's base raster (0.02):
 //! the raster is refined until the band holds whole cells, and it is a region

@@ -58,13 +58,18 @@ impl AlongOrbit {
         let mut series = vec![0.0; block * n * n];
         let (mut x, mut kt, mut trig) = (vec![0.0; 2 * n], vec![0.0; n * n], vec![0.0; block]);
         let weight = 1.0 / samples as f64;
+        // The sines and cosines of the sample phases 2 pi r / samples: harmonic k
+        // at sample s is the phase of residue k s (mod samples).
+        let unit: Vec<(f64, f64)> = (0..samples)
+            .map(|r| (2.0 * PI * r as f64 / samples as f64).sin_cos())
+            .collect();
         for s in 0..samples {
             let tau = 2.0 * PI * s as f64 / samples as f64;
             hb.state_at(q, 1.0, tau, &mut x);
             sys.tangent_stiffness(&x[..n], &mut kt);
             trig[0] = weight;
             for k in 1..=harmonics {
-                let (sk, ck) = (k as f64 * tau).sin_cos();
+                let (sk, ck) = unit[(k * s) % samples];
                 trig[2 * k - 1] = 2.0 * ck * weight;
                 trig[2 * k] = 2.0 * sk * weight;
             }

@@ -99,8 +99,10 @@ impl<'a, F: SystemFamily + ?Sized> PeriodicProblem<'a, F> {
         Ok(self.family.system(lambda)?)
     }
 
-    /// The system at `lambda`, the one of the last residual or linearization if
-    /// that was at the same parameter; give it back with [`PeriodicProblem::keep`].
+    /// The system at `lambda`: the one of the last residual or linearization if
+    /// that was at the same parameter, else that one set to `lambda` in place
+    /// (`SystemFamily::update_system`); give it back with
+    /// [`PeriodicProblem::keep`].
     pub(crate) fn take_system(&mut self, lambda: f64) -> Result<PolynomialSystem, ProblemError> {
         self.last.take(self.family, lambda)
     }

@@ -103,9 +103,9 @@ pub enum Codim2Kind {
     /// Strong resonance 1:1 on a torus curve: the critical pair `e^(+-i theta)`
     /// meets at +1 (`theta` through 0; the curve ends there, on a fold curve).
     /// The torus system is singular there: the point is the curve's last one
-    /// before it, within a step, or its first within 1e-3 of it in `sin theta`
-    /// where the curve comes at it tangentially and stalls (its coefficient
-    /// `sin theta` says how near).
+    /// before it, within a step, or, where the curve comes at it tangentially
+    /// and its steps stall, its first within 1e-3 of it in `sin theta` still
+    /// coming nearer (its coefficient `sin theta` says how near).
     Resonance1To1,
     /// Strong resonance 1:2 on a torus curve: the pair meets at -1 (`theta`
     /// through `pi`; the curve ends there, on a period-doubling curve); the

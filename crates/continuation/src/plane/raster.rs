@@ -128,19 +128,22 @@ impl Raster {
         self.cells[j * self.columns + i]
     }
 
-    /// Per component, whether it is solid: some cell of it has all eight
-    /// neighbours in it too. A component with no such 3 x 3 block is a sliver,
-    /// nowhere two cells wide: a piece of a wedge's tip between curves closer
-    /// than a cell, cut off by the walls (a resolved band holds whole blocks,
-    /// see [`Resolution`]).
+    /// Per component, whether it is solid: it holds a 2 x 2 block of its own
+    /// cells. A component with none is a sliver, nowhere two cells wide: a
+    /// piece of a wedge's tip between curves closer than a cell, cut off by the
+    /// walls (a resolved band holds such blocks in any direction, see
+    /// [`Resolution`]: three free cells a row that shift by one from row to
+    /// row, as across a diagonal band, still overlap in two).
     pub fn solid(&self) -> Vec<bool> {
         let mut solid = vec![false; self.count];
         let at = |i: usize, j: usize| self.cells[j * self.columns + i];
-        for j in 1..self.rows.saturating_sub(1) {
-            for i in 1..self.columns.saturating_sub(1) {
+        for j in 1..self.rows {
+            for i in 1..self.columns {
                 let Some(k) = at(i, j) else { continue };
                 if !solid[k]
-                    && (j - 1..=j + 1).all(|b| (i - 1..=i + 1).all(|a| at(a, b) == Some(k)))
+                    && at(i - 1, j) == Some(k)
+                    && at(i, j - 1) == Some(k)
+                    && at(i - 1, j - 1) == Some(k)
                 {
                     solid[k] = true;
                 }

@@ -77,7 +77,7 @@ pub struct Resolution {
     /// Cells along the second parameter.
     pub rows: usize,
     /// The narrowest channel the raster resolves and the base raster did not
-    /// (it set the resolution), if any.
+    /// (the one that asked for the most cells across it), if any.
     pub narrowest: Option<Channel>,
     /// The narrowest channel the cap on cells leaves unresolved, if any.
     pub unresolved: Option<Channel>,
@@ -440,6 +440,32 @@ mod tests {
         };
         let coarse = Raster::new(UNIT, &a, &base);
         assert_eq!(coarse.count, 2);
+    }
+
+    #[test]
+    fn a_diagonal_band_is_a_solid_region() {
+        // Two parallel curves at 45 degrees, 0.003 apart across: each axis is
+        // refined for its own component of the width, and the free cells of
+        // a row shift by one from row to row.
+        let shift = 0.003 * std::f64::consts::SQRT_2;
+        let diagonal = |dx: f64| {
+            let points: Vec<(f64, f64)> = (0..=20)
+                .map(|k| {
+                    let t = f64::from(k) / 20.0;
+                    (t * (1.0 - shift) + dx, t)
+                })
+                .collect();
+            open_curve(&points, &[0.5])
+        };
+        let a = atlas(vec![diagonal(0.0), diagonal(shift)]);
+        let r = Resolution::of(UNIT, &a, [100, 100], 20_000_000);
+        assert_eq!(r.unresolved, None, "{r:?}");
+        let raster = Raster::new(UNIT, &a, &r);
+        let middle = 0.5 * (1.0 - shift) + 0.5 * shift;
+        let band = raster.component_at(middle, 0.5).expect("a free cell");
+        assert_ne!(raster.component_at(0.2, 0.8), Some(band));
+        assert_ne!(raster.component_at(0.8, 0.2), Some(band));
+        assert!(raster.solid()[band]);
     }
 
     #[test]

@@ -140,17 +140,16 @@ impl<P: BoundaryProblem> Branch for Walk<'_, P> {
             Measure::Torus { resonance: s, .. },
         ) = (b.measure, a.measure)
         {
-            let (at, point) = match (r * s < 0.0, s.abs() < RESONANCE) {
-                (true, _) => (true, *b),
-                (false, near) => (near, *a),
-            };
-            if at {
+            // The last point kept (`b`) is the end either way: past the sign
+            // change, or within RESONANCE of it and still coming nearer.
+            let near = r.abs() < RESONANCE && s.abs() < r.abs();
+            if r * s < 0.0 || near {
                 let kind = if angle.cos() > 0.0 {
                     Codim2Kind::Resonance1To1
                 } else {
                     Codim2Kind::Resonance1To2
                 };
-                let found = Some(Found::Resonance(kind, point));
+                let found = Some(Found::Resonance(kind, *b));
                 return Some(Stop { end, found });
             }
         }

@@ -123,6 +123,9 @@ pub struct RasterRecord {
     pub unresolved: Option<BandRecord>,
     /// How many bands the cap left unresolved (see `Resolution`).
     pub unresolved_bands: usize,
+    /// How many components of the raster were left out as slivers (no line
+    /// crosses them and they hold no 2 x 2 block of cells).
+    pub slivers: usize,
 }
 
 /// A band between curves at its widest: its width in units of the window's
@@ -152,6 +155,7 @@ impl RasterRecord {
             narrowest: r.narrowest.as_ref().map(band),
             unresolved: r.unresolved.as_ref().map(band),
             unresolved_bands: r.unresolved_count,
+            slivers: study.raster.count - study.regions.len(),
         }
     }
 }

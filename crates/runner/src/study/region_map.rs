@@ -108,7 +108,11 @@ pub fn run(
         (value, study)
     };
     let mut values = window.seed_lines(m.seed_lines);
-    values.extend(&m.check_lines);
+    for &line in &m.check_lines {
+        if !values.contains(&line) {
+            values.push(line);
+        }
+    }
     let studies: Vec<_> = values.into_par_iter().map(&study_line).collect();
     let mut lines = line_studies(studies, second, m.x_range, &mut failures);
     // The check lines seed curves too, after the seed lines: a point of theirs
@@ -232,7 +236,7 @@ fn plane_regions(raster: &Raster, lines: &[LineStudy]) -> Vec<PlaneRegion> {
             }
         }
     }
-    // Components no line crosses are left out when they are slivers (no 3 x 3
+    // Components no line crosses are left out when they are slivers (no 2 x 2
     // block of cells: a piece of a wedge's tip, see `Raster::solid`).
     let solid = raster.solid();
     // Per component, its cells.

@@ -14,7 +14,8 @@ use crate::job::schema::{JobFile, RegionMapFile, SweepFile};
 /// Most seed lines of one map (each is a full 1-D study).
 const SEED_LIMIT: usize = 100;
 
-/// The largest cap on a map's raster (16 bytes a cell: 1.6 GB).
+/// The largest cap on a map's raster (about 40 bytes a cell at its fill: 4 GB;
+/// a base raster of the largest `GRID_LIMIT` sides is that many cells).
 const CELL_LIMIT: usize = 100_000_000;
 
 impl Checker<'_> {
@@ -88,7 +89,8 @@ impl Checker<'_> {
         let max_cells = self.value(
             &r.max_cells,
             "region_map.max_cells",
-            RegionMap::MAX_CELLS,
+            // Never below the base raster's own cells.
+            RegionMap::MAX_CELLS.max(raster[0] * raster[1]),
             |n| {
                 let (least, most) = (raster[0] * raster[1], CELL_LIMIT);
                 if !(least..=most).contains(&n) {
