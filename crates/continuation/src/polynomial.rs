@@ -185,20 +185,11 @@ impl PolynomialSystem {
         load: &[f64],
     ) -> Result<(), PolynomialError> {
         let n = self.dofs();
-        let sizes = [
+        check_sizes([
             ("stiffness", stiffness.len(), n * n),
             ("coefficients", coefficients.len(), self.terms.len()),
             ("load", load.len(), n),
-        ];
-        for (what, got, expected) in sizes {
-            if got != expected {
-                return Err(PolynomialError::Size {
-                    what,
-                    got,
-                    expected,
-                });
-            }
-        }
+        ])?;
         for (k, &v) in stiffness.iter().enumerate() {
             self.stiffness[(k / n, k % n)] = v;
         }
@@ -241,19 +232,10 @@ impl PolynomialSystem {
         forcing_frequency: f64,
     ) -> Result<(), PolynomialError> {
         let n = self.dofs();
-        let sizes = [
+        check_sizes([
             ("damping", damping.len(), n * n),
             ("forcing", forcing.len(), n),
-        ];
-        for (what, got, expected) in sizes {
-            if got != expected {
-                return Err(PolynomialError::Size {
-                    what,
-                    got,
-                    expected,
-                });
-            }
-        }
+        ])?;
         for (k, &v) in damping.iter().enumerate() {
             self.damping[(k / n, k % n)] = v;
         }
@@ -469,6 +451,24 @@ impl PolynomialSystem {
             minv_k: &inverted.minv_k,
             minv_c: &inverted.minv_c,
         })
+    }
+}
+
+/// The first `(what, got, expected)` whose length is not the expected one, as
+/// an error (the in-place setters check all before they change anything).
+fn check_sizes<const N: usize>(
+    sizes: [(&'static str, usize, usize); N],
+) -> Result<(), PolynomialError> {
+    match sizes
+        .into_iter()
+        .find(|&(_, got, expected)| got != expected)
+    {
+        Some((what, got, expected)) => Err(PolynomialError::Size {
+            what,
+            got,
+            expected,
+        }),
+        None => Ok(()),
     }
 }
 
