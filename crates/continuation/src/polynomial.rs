@@ -210,7 +210,7 @@ impl PolynomialSystem {
             }
         }
         if let Some(inverted) = &mut self.inverted {
-            inverted.set_products(&self.damping, &self.stiffness);
+            product(&inverted.minv, &self.stiffness, &mut inverted.minv_k);
         }
         Ok(())
     }
@@ -242,7 +242,7 @@ impl PolynomialSystem {
         self.forcing.copy_from_slice(forcing);
         self.forcing_frequency = forcing_frequency;
         if let Some(inverted) = &mut self.inverted {
-            inverted.set_products(&self.damping, &self.stiffness);
+            product(&inverted.minv, &self.damping, &mut inverted.minv_c);
         }
         Ok(())
     }
@@ -499,28 +499,24 @@ impl Inverted {
                 minv[i * n + j] = v;
             }
         }
-        let mut inverted = Self {
+        let (mut minv_k, mut minv_c) = (vec![0.0; n * n], vec![0.0; n * n]);
+        product(&minv, stiffness, &mut minv_k);
+        product(&minv, damping, &mut minv_c);
+        Some(Self {
             minv,
-            minv_k: vec![0.0; n * n],
-            minv_c: vec![0.0; n * n],
-        };
-        inverted.set_products(damping, stiffness);
-        Some(inverted)
+            minv_k,
+            minv_c,
+        })
     }
+}
 
-    /// Recomputes `M^-1 K` and `M^-1 C` in place from the kept `M^-1`, for a
-    /// system whose mass is unchanged.
-    fn set_products(&mut self, damping: &Mat<f64>, stiffness: &Mat<f64>) {
-        let n = damping.nrows();
-        let minv = &self.minv;
-        let times = |b: &Mat<f64>, out: &mut [f64]| {
-            for (k, o) in out.iter_mut().enumerate() {
-                let (i, j) = (k / n, k % n);
-                *o = (0..n).map(|l| minv[i * n + l] * b[(l, j)]).sum();
-            }
-        };
-        times(stiffness, &mut self.minv_k);
-        times(damping, &mut self.minv_c);
+/// Writes `M^-1 b` (row-major, `minv` row-major) into `out`: the in-place
+/// setters recompute only the product of the matrix they changed.
+fn product(minv: &[f64], b: &Mat<f64>, out: &mut [f64]) {
+    let n = b.nrows();
+    for (k, o) in out.iter_mut().enumerate() {
+        let (i, j) = (k / n, k % n);
+        *o = (0..n).map(|l| minv[i * n + l] * b[(l, j)]).sum();
     }
 }
 

@@ -163,14 +163,13 @@ pub fn set_relative_at(
 ) -> Result<(), ModelError> {
     let same_mass = sys.mass().nrows() == 2
         && (0..2).all(|i| (0..2).all(|j| sys.mass()[(i, j)] == lin.mass[(i, j)]));
-    let terms = SHIFT_QUADRATIC.len() + CONTACT_CUBIC.len();
-    if !same_mass || sys.terms().len() != terms || sys.first_order().is_none() {
+    if !same_mass || sys.terms().len() != RELATIVE_TERMS || sys.first_order().is_none() {
         *sys = relative_at(p, lin)?;
         return Ok(());
     }
     let [z1, z2] = lin.fixed_point.z;
     let s = p.stiffness;
-    let mut coefficients = [0.0; SHIFT_QUADRATIC.len() + CONTACT_CUBIC.len()];
+    let mut coefficients = [0.0; RELATIVE_TERMS];
     let (quadratic, cubic) = coefficients.split_at_mut(SHIFT_QUADRATIC.len());
     for (c, (_, factor, z, _)) in quadratic.iter_mut().zip(SHIFT_QUADRATIC) {
         *c = factor * s * [z1, z2][z];
@@ -194,6 +193,10 @@ const SHIFT_QUADRATIC: [(usize, f64, usize, [u8; 2]); 6] = [
     (1, 10.0, 0, [1, 1]),
     (1, 3.0, 1, [0, 2]),
 ];
+
+/// The nonlinear terms of [`relative_at`]: the shift's quadratic ones, then the
+/// contact's cubic ones.
+const RELATIVE_TERMS: usize = SHIFT_QUADRATIC.len() + CONTACT_CUBIC.len();
 
 /// The forcing amplitudes `-Q (fy, fa) eps` of (32).
 fn relative_forcing(p: &NormalizedParams) -> [f64; 2] {

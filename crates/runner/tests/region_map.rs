@@ -151,15 +151,9 @@ fn a_small_map_agrees_with_a_one_d_study_off_its_seeds() {
             .iter()
             .map(|r| special.number(r, "parameter"))
             .collect();
-        let mut traced: Vec<f64> = crossings
-            .rows_where("kind", curve)
-            .iter()
-            .filter(|r| crossings.number(r, "yc") == CHECK)
-            .map(|r| crossings.number(r, "xc"))
-            .collect();
+        let traced = crossings.crossings_at("kind", curve, CHECK);
         study.sort_by(f64::total_cmp);
         study.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
-        traced.sort_by(f64::total_cmp);
         assert!(!study.is_empty(), "no {point} at yc = {CHECK}");
         assert_eq!(
             study.len(),

@@ -96,13 +96,7 @@ fn the_torus_curve_ends_where_an_independent_study_sees_its_pair_reach_one() {
 
     // The curve crosses the line twice; the 1-D study finds a torus point at
     // each crossing.
-    let mut traced: Vec<f64> = crossings
-        .rows_where("curve", curve)
-        .iter()
-        .filter(|r| crossings.number(r, "yc") == LINE)
-        .map(|r| crossings.number(r, "xc"))
-        .collect();
-    traced.sort_by(f64::total_cmp);
+    let traced = crossings.crossings_at("curve", curve, LINE);
     let tori = special.rows_where("kind", "torus");
     assert_eq!(traced.len(), 2, "{traced:?}");
     assert_eq!(tori.len(), 2, "{tori:?}");

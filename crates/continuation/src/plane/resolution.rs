@@ -95,8 +95,9 @@ impl Resolution {
     /// resolved where they fit (a band a millionth of the window wide does not
     /// coarsen the rest).
     pub fn of(window: Window, atlas: &Atlas, base: [usize; 2], max_cells: usize) -> Self {
-        let mut channels = channels(&walls(window, atlas), base);
-        channels.extend(line_gaps(window, atlas));
+        let walls = walls(window, atlas);
+        let mut channels = channels(&walls, base);
+        channels.extend(line_gaps(window, atlas, &walls));
         channels.sort_by(|a, b| b.width.total_cmp(&a.width));
         let cap = max_cells.max(base[0] * base[1]);
         let [mut columns, mut rows] = base;
@@ -173,20 +174,15 @@ fn channels(walls: &[Wall], base: [usize; 2]) -> Vec<Channel> {
 /// along the first parameter and the steeper of its walls' slopes `c`
 /// (`d first / d second`, unit coordinates) is `g / sqrt(1 + c^2)` wide across
 /// `(1, c) / sqrt(1 + c^2)`, so it asks for `ACROSS / g` columns and
-/// `ACROSS |c| / g` rows.
-fn line_gaps(window: Window, atlas: &Atlas) -> Vec<Channel> {
+/// `ACROSS |c| / g` rows. `walls` are those of `atlas` (its curves' first).
+fn line_gaps(window: Window, atlas: &Atlas, walls: &[Wall]) -> Vec<Channel> {
     // Per line: (unit first, unit second, |slope|) of each crossing.
     type Crossings = Vec<(f64, f64, f64)>;
     let mut lines: Vec<(f64, Crossings)> = Vec::new();
-    for curve in &atlas.curves {
-        let path: Vec<[f64; 2]> = curve
-            .points
-            .iter()
-            .map(|p| window.unit(p.first, p.second))
-            .collect();
+    for (curve, wall) in atlas.curves.iter().zip(walls) {
         for c in &curve.crossings {
             let [x, y] = window.unit(c.first, c.line);
-            let Some(slope) = slope_at(&path, [x, y]) else {
+            let Some(slope) = slope_at(&wall.points, [x, y]) else {
                 continue;
             };
             match lines.iter_mut().find(|(line, _)| *line == c.line) {

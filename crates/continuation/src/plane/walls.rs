@@ -31,7 +31,8 @@ impl Wall {
     }
 }
 
-/// The walls of `atlas` in `window`.
+/// The walls of `atlas` in `window`: its curves' in their order, then the
+/// joins of fold curves to Bautin points.
 pub(super) fn walls(window: Window, atlas: &Atlas) -> Vec<Wall> {
     let mut walls: Vec<Wall> = atlas
         .curves

@@ -105,6 +105,18 @@ impl Csv {
         v.parse()
             .unwrap_or_else(|_| panic!("{name} = {v:?} is not a number"))
     }
+    /// Of a map's crossings.csv: the `xc` of the crossings of the line
+    /// `yc = line` by the curves whose column `name` is `value`, in order.
+    pub fn crossings_at(&self, name: &str, value: &str, line: f64) -> Vec<f64> {
+        let mut xs: Vec<f64> = self
+            .rows_where(name, value)
+            .iter()
+            .filter(|r| self.number(r, "yc") == line)
+            .map(|r| self.number(r, "xc"))
+            .collect();
+        xs.sort_by(f64::total_cmp);
+        xs
+    }
 }
 
 /// The CSV tables of a result folder, by file name, with their bytes.
