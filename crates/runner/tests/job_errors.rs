@@ -211,6 +211,25 @@ fn a_table_of_another_kind_is_refused_at_its_place() {
 }
 
 #[test]
+fn a_region_maps_plane_in_a_stability_maps_table_points_to_region_map() {
+    for (name, kind) in [
+        ("in-region-map", "region_map"),
+        ("in-stability-map", "stability_map"),
+    ] {
+        let text = format!("name = \"t\"\nkind = \"{kind}\"\n[map]\nplane = [\"xc\", \"yc\"]\n");
+        let e = rejected(name, &text, 4, "map.plane");
+        assert!(e.contains("`plane` in [region_map]"), "{name}: {e}");
+    }
+    let e = rejected(
+        "unknown-plane",
+        "name = \"t\"\nkind = \"stability_map\"\n[map]\nplane = \"xc_zeta\"\n",
+        4,
+        "map.plane",
+    );
+    assert!(e.contains("xc_yc") && e.contains("s_ro"), "{e}");
+}
+
+#[test]
 fn arrays_of_the_wrong_length_are_rejected() {
     let e = rejected(
         "long-range",

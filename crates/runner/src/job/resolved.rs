@@ -94,7 +94,7 @@ pub enum PhaseChoice {
 }
 
 /// The plane of a stability map.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum MapPlane {
     /// Tool point (xc, yc), Figure 3a.
@@ -102,6 +102,37 @@ pub enum MapPlane {
     XcYc,
     /// Contact stiffness s = S/Q and depth of cut ro, Figure 3b.
     SRo,
+}
+
+/// `"xc_yc"` or `"s_ro"`. A list of parameters is a region map's plane (its
+/// `[region_map]` table), and is refused with a pointer there rather than serde's
+/// bare type error.
+impl<'de> Deserialize<'de> for MapPlane {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        const NAMES: &[&str] = &["xc_yc", "s_ro"];
+        struct Plane;
+        impl<'de> Visitor<'de> for Plane {
+            type Value = MapPlane;
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str("a stability map's plane, \"xc_yc\" or \"s_ro\"")
+            }
+            fn visit_str<E: de::Error>(self, v: &str) -> Result<Self::Value, E> {
+                match v {
+                    "xc_yc" => Ok(MapPlane::XcYc),
+                    "s_ro" => Ok(MapPlane::SRo),
+                    _ => Err(E::unknown_variant(v, NAMES)),
+                }
+            }
+            fn visit_seq<A: de::SeqAccess<'de>>(self, _: A) -> Result<Self::Value, A::Error> {
+                Err(de::Error::custom(
+                    "a stability map's plane is \"xc_yc\" or \"s_ro\"; a list of two \
+                     parameters is a region map's plane, given as `plane` in [region_map] \
+                     with kind = \"region_map\"",
+                ))
+            }
+        }
+        d.deserialize_any(Plane)
+    }
 }
 
 /// A checked job.
