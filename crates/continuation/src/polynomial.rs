@@ -623,6 +623,30 @@ mod tests {
         .unwrap()
     }
 
+    /// Damping and forcing set in place are the system built anew with those
+    /// numbers, `M^-1 C` included; a wrong size changes nothing.
+    #[test]
+    fn set_dynamics_is_the_system_built_anew() {
+        let mut sys = duffing_pair(1.0, 0.5, 0.25);
+        let fresh = PolynomialSystem::new(
+            sys.mass().clone(),
+            faer::mat![[0.4, 0.05], [0.05, 0.8]],
+            sys.stiffness().clone(),
+            sys.terms().to_vec(),
+            vec![0.25, -0.25],
+            vec![0.7, -0.7],
+            2.5,
+        )
+        .unwrap();
+        sys.set_dynamics(&[0.4, 0.05, 0.05, 0.8], &[0.7, -0.7], 2.5)
+            .unwrap();
+        assert_eq!(format!("{sys:?}"), format!("{fresh:?}"));
+        let before = format!("{sys:?}");
+        assert!(sys.set_dynamics(&[1.0; 3], &[0.0; 2], 1.0).is_err());
+        assert!(sys.set_dynamics(&[1.0; 4], &[0.0; 3], 1.0).is_err());
+        assert_eq!(format!("{sys:?}"), before);
+    }
+
     /// Static parts set in place are the system built anew with those numbers,
     /// compiled terms and `M^-1 K` included; a wrong size changes nothing.
     #[test]

@@ -107,11 +107,15 @@ pub fn set_absolute_statics(
 /// The stiffness K_in (row-major) and the load `-Q (fy, fa) ro` of (29).
 fn absolute_statics_parts(p: &NormalizedParams) -> ([f64; 4], [f64; 2]) {
     let f = [p.q * p.fy, p.q * p.fa()];
-    let k = crate::stiffness::cutting(p);
     (
-        [k[(0, 0)], k[(0, 1)], k[(1, 0)], k[(1, 1)]],
+        row_major(&crate::stiffness::cutting(p)),
         [-f[0] * p.ro, -f[1] * p.ro],
     )
+}
+
+/// A 2 x 2 matrix's entries row by row, as the in-place setters take them.
+fn row_major(m: &nalgebra::Matrix2<f64>) -> [f64; 4] {
+    [m[(0, 0)], m[(0, 1)], m[(1, 0)], m[(1, 1)]]
 }
 
 /// A row-major 2 x 2 matrix as `continuation` takes it.
@@ -131,13 +135,14 @@ pub fn relative_at(
     p: &NormalizedParams,
     lin: &Linearization,
 ) -> Result<PolynomialSystem, ModelError> {
-    let [z1, z2] = lin.fixed_point.z;
-    let s = p.stiffness;
-    let mut terms: Vec<Monomial> = SHIFT_QUADRATIC
+    let shape = SHIFT_QUADRATIC
+        .map(|(eq, _, _, powers)| (eq, powers))
         .into_iter()
-        .map(|(eq, c, z, powers)| term(eq, c * s * [z1, z2][z], &powers))
+        .chain(CONTACT_CUBIC.map(|(eq, _, powers)| (eq, powers)));
+    let terms = shape
+        .zip(relative_coefficients(p, lin))
+        .map(|((eq, powers), c)| term(eq, c, &powers))
         .collect();
-    terms.extend(contact_cubic(s, 2));
     PolynomialSystem::new(
         dense(&lin.mass),
         dense(&lin.damping),
@@ -167,17 +172,7 @@ pub fn set_relative_at(
         *sys = relative_at(p, lin)?;
         return Ok(());
     }
-    let [z1, z2] = lin.fixed_point.z;
-    let s = p.stiffness;
-    let mut coefficients = [0.0; RELATIVE_TERMS];
-    let (quadratic, cubic) = coefficients.split_at_mut(SHIFT_QUADRATIC.len());
-    for (c, (_, factor, z, _)) in quadratic.iter_mut().zip(SHIFT_QUADRATIC) {
-        *c = factor * s * [z1, z2][z];
-    }
-    for (c, (_, factor, _)) in cubic.iter_mut().zip(CONTACT_CUBIC) {
-        *c = s * factor;
-    }
-    let row_major = |m: &nalgebra::Matrix2<f64>| [m[(0, 0)], m[(0, 1)], m[(1, 0)], m[(1, 1)]];
+    let coefficients = relative_coefficients(p, lin);
     sys.set_statics(&row_major(&lin.stiffness), &coefficients, &[0.0; 2])
         .and_then(|()| sys.set_dynamics(&row_major(&lin.damping), &relative_forcing(p), p.omega))
         .map_err(polynomial_error)
@@ -197,6 +192,21 @@ const SHIFT_QUADRATIC: [(usize, f64, usize, [u8; 2]); 6] = [
 /// The nonlinear terms of [`relative_at`]: the shift's quadratic ones, then the
 /// contact's cubic ones.
 const RELATIVE_TERMS: usize = SHIFT_QUADRATIC.len() + CONTACT_CUBIC.len();
+
+/// The coefficients of [`relative_at`]'s nonlinear terms, in their order: the
+/// shift's quadratic ones `factor s z~_k`, then the contact's cubic ones.
+fn relative_coefficients(p: &NormalizedParams, lin: &Linearization) -> [f64; RELATIVE_TERMS] {
+    let (s, z) = (p.stiffness, lin.fixed_point.z);
+    let mut coefficients = [0.0; RELATIVE_TERMS];
+    let (quadratic, cubic) = coefficients.split_at_mut(SHIFT_QUADRATIC.len());
+    for (c, (_, factor, k, _)) in quadratic.iter_mut().zip(SHIFT_QUADRATIC) {
+        *c = factor * s * z[k];
+    }
+    for (c, (_, factor, _)) in cubic.iter_mut().zip(CONTACT_CUBIC) {
+        *c = s * factor;
+    }
+    coefficients
+}
 
 /// The forcing amplitudes `-Q (fy, fa) eps` of (32).
 fn relative_forcing(p: &NormalizedParams) -> [f64; 2] {
@@ -358,26 +368,59 @@ mod tests {
         assert!(three_dof(&p3).is_err());
     }
 
+    /// Each parameter in turn set to `value * scale + offset` for each scale,
+    /// from `base`: the system `set` updates in place (from the one before) is,
+    /// bit for bit, the one `build` makes anew.
+    fn same_in_place(
+        base: NormalizedParams,
+        scales: [f64; 3],
+        offset: f64,
+        build: fn(&NormalizedParams) -> Result<PolynomialSystem, ModelError>,
+        set: impl Fn(&NormalizedParams, &mut PolynomialSystem) -> Result<(), ModelError>,
+    ) {
+        use crate::family::Parameter;
+        for parameter in Parameter::ALL {
+            let mut sys = build(&base).unwrap();
+            for scale in scales {
+                let p = parameter.set(base, parameter.get(&base) * scale + offset);
+                set(&p, &mut sys).unwrap();
+                let fresh = build(&p).unwrap();
+                assert_eq!(format!("{sys:?}"), format!("{fresh:?}"), "{parameter}");
+            }
+        }
+    }
+
     /// The statics set in place from a system at other parameters are the
     /// statics built anew, bit for bit, for every parameter varied (sigma moves
     /// the contact cubic's coefficients too); bad parameters are refused.
     #[test]
     fn absolute_statics_set_in_place_are_the_new_ones() {
-        use crate::family::Parameter;
         let base = reference().with_tool(-1.8, 2.0);
-        for parameter in Parameter::ALL {
-            let mut sys = absolute_statics(&base).unwrap();
-            for scale in [1.1, 0.7, 1.3] {
-                let p = parameter.set(base, parameter.get(&base) * scale + 0.01);
-                set_absolute_statics(&p, &mut sys).unwrap();
-                let fresh = absolute_statics(&p).unwrap();
-                assert_eq!(format!("{sys:?}"), format!("{fresh:?}"), "{parameter}");
-            }
-        }
+        same_in_place(base, [1.1, 0.7, 1.3], 0.01, absolute_statics, |p, sys| {
+            set_absolute_statics(p, sys)
+        });
         let mut bad = reference();
         bad.m1 = -1.0;
         let mut sys = absolute_statics(&base).unwrap();
         assert!(set_absolute_statics(&bad, &mut sys).is_err());
+    }
+
+    /// The relative system set in place from one at other parameters is the
+    /// one built anew, bit for bit, for every parameter varied (the mass ratio
+    /// by a new build); a system of another shape is replaced.
+    #[test]
+    fn the_relative_system_set_in_place_is_the_new_one() {
+        let base = reference().with_tool(-1.5, 2.0);
+        same_in_place(base, [1.02, 0.97, 1.05], 0.001, relative, |p, sys| {
+            set_relative_at(p, &Linearization::at(p)?, sys)
+        });
+        let mut other = absolute_statics(&base).unwrap();
+        let lin = Linearization::at(&base).unwrap();
+        set_relative_at(&base, &lin, &mut other).unwrap();
+        assert_eq!(
+            format!("{other:?}"),
+            format!("{:?}", relative(&base).unwrap())
+        );
     }
 
     /// The equilibrium corrector's static system gives the whole system's
