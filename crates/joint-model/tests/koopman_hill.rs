@@ -10,7 +10,7 @@ use std::sync::OnceLock;
 
 use common::{equilibria, family, paired_distance, relative};
 use continuation::equilibrium::HopfPoint;
-use continuation::integrate::{Dopri5, GaussLegendre};
+use continuation::integrate::{Dop853, GaussLegendre};
 use continuation::periodic::{
     branch_from_hopf, solve_cycle, CyclePoint, FloquetMethod, PeriodicBranch, PeriodicSettings,
     SpecialKind,
@@ -62,10 +62,10 @@ fn distance(a: &CyclePoint, b: &CyclePoint) -> f64 {
 
 /// A tight monodromy integration, the reference.
 fn tight() -> FloquetMethod {
-    FloquetMethod::Monodromy(Dopri5 {
+    FloquetMethod::Monodromy(Dop853 {
         rtol: 1e-12,
         atol: 1e-14,
-        ..Dopri5::default()
+        ..Dop853::default()
     })
 }
 
@@ -97,7 +97,7 @@ fn multipliers_converge_to_the_monodromy_ones_with_the_hill_harmonics() {
         "{table:?}"
     );
     assert!(table[3] < 1e-8, "{table:?}");
-    // As close as the default monodromy integration (rtol 1e-8) is.
+    // As close as the default monodromy integration is.
     let default = worst(FloquetMethod::default());
     eprintln!("joint, n = 5, default monodromy: {default:.2e}");
     assert!(table[3] < default, "{table:?} vs {default:e}");
@@ -112,8 +112,12 @@ fn collocated_multipliers_meet_the_tight_integration_at_every_point() {
         worst = worst.max(distance(&resolve(p, collocation), &reference));
         default = default.max(distance(p, &reference));
     }
-    eprintln!("joint, n = 5: collocation {worst:.2e}, adaptive rtol 1e-8 {default:.2e}");
+    eprintln!("joint, n = 5: collocation {worst:.2e}, default monodromy {default:.2e}");
     assert!(worst < 1e-8, "collocation {worst:e}");
+    // The default (DOP853, rtol 3e-9) is as close as the DOPRI5 at rtol 1e-8 it
+    // replaced, whose worst point was 6.4e-8 away (the near-double multiplier
+    // pair at the fold xc = -1.667); DOP853 at rtol 1e-8 would be 1.1e-7 away.
+    assert!(default < 6.4e-8, "default monodromy {default:e}");
     assert!(
         worst < default,
         "collocation {worst:e} vs adaptive {default:e}"

@@ -22,7 +22,7 @@ use faer::{c64, Mat};
 
 use crate::arclength::ProblemError;
 use crate::hb::HarmonicBalance;
-use crate::integrate::{Dopri5, Dopri5Work, GaussLegendre, IntegrateError, LinearSecondOrder};
+use crate::integrate::{Dop853, Dop853Work, GaussLegendre, IntegrateError, LinearSecondOrder};
 use crate::polynomial::PolynomialSystem;
 use crate::vector_field::VectorField;
 
@@ -36,8 +36,9 @@ struct AlongOrbit {
     series: Vec<f64>,
     /// `M^-1 C`, row-major.
     minv_c: Vec<f64>,
-    /// The last evaluation time and `M^-1 K_t` there: DOPRI5's sixth and seventh
-    /// stages both sit at the step's end, so the second finds it here.
+    /// The last evaluation time and `M^-1 K_t` there: DOP853's twelfth stage and
+    /// the evaluation at the new state both sit at the step's end, so the second
+    /// finds it here.
     last: RefCell<(f64, Vec<f64>)>,
 }
 
@@ -199,7 +200,7 @@ pub fn orbit_multipliers(
     hb: &HarmonicBalance,
     q: &[f64],
     omega: f64,
-    solver: Dopri5,
+    solver: Dop853,
 ) -> Result<Vec<c64>, ProblemError> {
     let along = AlongOrbit::new(sys, hb, q, omega)?;
     let n = 2 * sys.dofs();
@@ -211,7 +212,7 @@ pub fn orbit_multipliers(
         0.0,
         &mut phi,
         2.0 * PI / omega,
-        &mut Dopri5Work::new(n * n),
+        &mut Dop853Work::new(n * n),
     )?;
     let matrix = Mat::from_fn(n, n, |i, j| phi[i * n + j]);
     matrix.eigenvalues().map_err(|_| ProblemError::Eigen)

@@ -12,7 +12,8 @@
 //! forcing steps onto the output times would waste steps and change the result
 //! with the sampling.
 
-use super::IntegrateError;
+use super::adaptive::{self, combine, Adaptive, Control, EmbeddedPair};
+use super::{IntegrateError, Stats};
 use crate::vector_field::VectorField;
 
 // Nodes, coefficients, 5th-order weights (the 7th row of `A`, FSAL) and the error
@@ -63,49 +64,14 @@ const MAX_FACTOR: f64 = 10.0;
 const BETA: f64 = 0.04;
 const EXPONENT: f64 = 0.2 - 0.75 * BETA;
 
-/// Settings of the adaptive Dormand–Prince 5(4) integrator.
-///
-/// A step is accepted when the RMS over components of
-/// `err_i / (atol + rtol max(|x_i|, |x_new_i|))` is at most one.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Dopri5 {
-    /// Relative tolerance per component.
-    pub rtol: f64,
-    /// Absolute tolerance per component.
-    pub atol: f64,
-    /// Magnitude of the first step; `None` lets Hairer's heuristic choose it.
-    pub h_init: Option<f64>,
-    /// Budget of attempted (accepted plus rejected) steps.
-    pub max_steps: usize,
-    /// Smallest step magnitude tried before giving up with
-    /// [`IntegrateError::StepTooSmall`]; steps below the resolution of `t` are
-    /// refused even when this is zero.
-    pub h_min: f64,
-}
+/// The Dormand–Prince 5(4) pair, the marker of [`Dopri5`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct DormandPrince54;
 
-impl Default for Dopri5 {
-    /// `rtol = 1e-8`, `atol = 1e-10`, automatic first step, 100 000 steps, no minimum step.
-    fn default() -> Self {
-        Self {
-            rtol: 1e-8,
-            atol: 1e-10,
-            h_init: None,
-            max_steps: 100_000,
-            h_min: 0.0,
-        }
-    }
-}
-
-/// What an integration cost.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
-pub struct Stats {
-    /// Accepted steps.
-    pub steps: usize,
-    /// Rejected steps.
-    pub rejected: usize,
-    /// Evaluations of the vector field.
-    pub evaluations: usize,
-}
+/// Settings of the adaptive Dormand–Prince 5(4) integrator ([`Adaptive`]'s fields; the
+/// default is `rtol = 1e-8`, `atol = 1e-10`, automatic first step, 100 000
+/// steps, no minimum step).
+pub type Dopri5 = Adaptive<DormandPrince54>;
 
 /// The stage and state buffers of [`Dopri5`], allocated once so that stepping
 /// never allocates.
@@ -166,7 +132,7 @@ impl Dopri5Work {
     }
 }
 
-impl Dopri5 {
+impl Adaptive<DormandPrince54> {
     /// Integrates `x' = field(t, x)` from `t0` to `t1` (backwards if `t1 < t0`),
     /// overwriting `x` with the state at `t1`.
     ///
@@ -213,98 +179,14 @@ impl Dopri5 {
         F: VectorField + ?Sized,
         O: FnMut(f64, &[f64]),
     {
-        assert_eq!(
-            x.len(),
-            field.dim(),
-            "state length differs from the field's dimension"
-        );
-        assert_eq!(
-            work.dim(),
-            field.dim(),
-            "work buffers differ from the field's dimension"
-        );
-        self.validate()?;
-        if !(t0.is_finite() && t1.is_finite()) {
-            return Err(IntegrateError::InvalidInput {
-                reason: "t0 and t1 must be finite",
-            });
-        }
+        self.check(t0, t1)?;
         let direction = if t1 >= t0 { 1.0 } else { -1.0 };
         check_outputs(t0, t1, direction, outputs)?;
-
-        let mut stats = Stats::default();
         let mut next = outputs.iter().take_while(|&&t| t == t0).count();
         for _ in 0..next {
             on_output(t0, x);
         }
-        if t0 == t1 {
-            return Ok(stats);
-        }
-        if !x.iter().all(|v| v.is_finite()) {
-            return Err(IntegrateError::NonFinite { t: t0 });
-        }
-        field.eval(t0, x, &mut work.k1);
-        stats.evaluations += 1;
-        if !work.k1.iter().all(|v| v.is_finite()) {
-            return Err(IntegrateError::NonFinite { t: t0 });
-        }
-
-        let span = (t1 - t0).abs();
-        let mut h = direction
-            * match self.h_init {
-                Some(h) => h.min(span),
-                None => {
-                    stats.evaluations += 1;
-                    self.initial_step(field, t0, x, direction, span, work)
-                }
-            };
-        let mut t = t0;
-        let mut err_old: f64 = 1e-4;
-        let mut last_rejected = false;
-        let mut last_non_finite = false;
-        loop {
-            if stats.steps + stats.rejected >= self.max_steps {
-                return Err(IntegrateError::TooManySteps {
-                    t,
-                    max_steps: self.max_steps,
-                });
-            }
-            if h.abs() < self.h_min || 0.1 * h.abs() <= t.abs() * f64::EPSILON {
-                return Err(if last_non_finite {
-                    IntegrateError::NonFinite { t }
-                } else {
-                    IntegrateError::StepTooSmall { t, h }
-                });
-            }
-            // Stretch the step onto t1 rather than leave a sliver for the last one.
-            let last = (t + 1.01 * h - t1) * direction >= 0.0;
-            if last {
-                h = t1 - t;
-            }
-
-            self.stages(field, t, x, h, work);
-            stats.evaluations += 6;
-            let err = self.error_norm(x, h, work);
-
-            if !err.is_finite() {
-                // Too long a step can overflow a polynomial field: shrink hard and retry.
-                h *= MIN_FACTOR;
-                stats.rejected += 1;
-                last_rejected = true;
-                last_non_finite = true;
-                continue;
-            }
-            last_non_finite = false;
-            let err_factor = err.powf(EXPONENT);
-            if err > 1.0 {
-                h /= (err_factor / SAFETY).min(1.0 / MIN_FACTOR);
-                stats.rejected += 1;
-                last_rejected = true;
-                continue;
-            }
-
-            stats.steps += 1;
-            let t_new = if last { t1 } else { t + h };
+        let dense = |t: f64, t_new: f64, h: f64, x: &[f64], work: &mut Dopri5Work| {
             while let Some(&t_out) = outputs.get(next) {
                 if (t_out - t_new) * direction > 0.0 {
                     break;
@@ -317,107 +199,62 @@ impl Dopri5 {
                 }
                 next += 1;
             }
-            x.copy_from_slice(&work.x_new);
-            std::mem::swap(&mut work.k1, &mut work.k7);
-            t = t_new;
-            if last {
-                return Ok(stats);
-            }
-
-            // PI control: the ratio old/new step is err^EXPONENT / err_old^BETA / SAFETY.
-            let ratio = (err_factor / err_old.powf(BETA) / SAFETY)
-                .clamp(1.0 / MAX_FACTOR, 1.0 / MIN_FACTOR);
-            err_old = err.max(1e-4);
-            let mut h_new = h / ratio;
-            if last_rejected {
-                // Do not grow right after a rejection.
-                h_new = direction * h_new.abs().min(h.abs());
-            }
-            last_rejected = false;
-            h = h_new;
-        }
-    }
-
-    /// Rejects tolerances and step settings that cannot drive the control.
-    fn validate(&self) -> Result<(), IntegrateError> {
-        let invalid = |reason| Err(IntegrateError::InvalidInput { reason });
-        let tolerances_valid = self.rtol.is_finite()
-            && self.atol.is_finite()
-            && self.rtol >= 0.0
-            && self.atol >= 0.0
-            && self.rtol + self.atol > 0.0;
-        if !tolerances_valid {
-            return invalid("rtol and atol must be finite, non-negative and not both zero");
-        }
-        if let Some(h) = self.h_init {
-            if !(h.is_finite() && h > 0.0) {
-                return invalid("h_init must be positive and finite");
-            }
-        }
-        if self.h_min.is_nan() || self.h_min < 0.0 {
-            return invalid("h_min must be non-negative");
-        }
-        Ok(())
-    }
-
-    /// The tolerance scale of a component with values `a` and `b` at the two ends of a step.
-    fn scale(&self, a: f64, b: f64) -> f64 {
-        self.atol + self.rtol * a.abs().max(b.abs())
-    }
-
-    /// Hairer's starting step (`HINIT`): a step from the size of `x` and `f`,
-    /// corrected by an explicit Euler estimate of the second derivative so that
-    /// the local error of the first step is about the tolerance. Uses `k1 = f(t0,
-    /// x)` and costs one evaluation.
-    fn initial_step<F: VectorField + ?Sized>(
-        &self,
-        field: &F,
-        t0: f64,
-        x: &[f64],
-        direction: f64,
-        span: f64,
-        w: &mut Dopri5Work,
-    ) -> f64 {
-        let d0 = rms(x.iter().map(|&v| v / self.scale(v, v)));
-        let d1 = rms(x.iter().zip(&w.k1).map(|(&v, &f)| f / self.scale(v, v)));
-        let h0 = if d0 < 1e-5 || d1 < 1e-5 {
-            1e-6
-        } else {
-            0.01 * d0 / d1
-        }
-        .min(span);
-
-        for ((s, &v), &f) in w.scratch.iter_mut().zip(x).zip(&w.k1) {
-            *s = v + direction * h0 * f;
-        }
-        field.eval(t0 + direction * h0, &w.scratch, &mut w.k2);
-        let d2 = rms(x
-            .iter()
-            .zip(w.k1.iter().zip(&w.k2))
-            .map(|(&v, (&f0, &f1))| (f1 - f0) / self.scale(v, v)))
-            / h0;
-
-        let derivative = d1.max(d2);
-        let h1 = if derivative <= 1e-15 {
-            (h0 * 1e-3).max(1e-6)
-        } else {
-            (0.01 / derivative).powf(0.2)
         };
-        // A NaN estimate (non-finite f at the Euler point) falls back to 100 h0;
-        // the step control then deals with the field.
-        (100.0 * h0).min(h1).min(span)
+        adaptive::run(self, field, t0, x, t1, work, dense)
+    }
+}
+
+impl EmbeddedPair for Dopri5Work {
+    const CONTROL: Control = Control {
+        safety: SAFETY,
+        min_factor: MIN_FACTOR,
+        max_factor: MAX_FACTOR,
+        beta: BETA,
+        exponent: EXPONENT,
+        start_exponent: 0.2,
+    };
+    const EVALUATIONS: usize = 6;
+
+    fn dim(&self) -> usize {
+        Dopri5Work::dim(self)
+    }
+
+    fn start(&mut self) -> &mut [f64] {
+        &mut self.k1
+    }
+
+    fn probe(&mut self) -> (&[f64], &mut [f64], &mut [f64]) {
+        (&self.k1, &mut self.scratch, &mut self.k2)
     }
 
     /// Evaluates stages 2 to 7 of a step of size `h` from `(t, x)`, `k1` given,
-    /// leaving the 5th-order solution in `x_new` and `f(t + h, x_new)` in `k7`.
-    fn stages<F: VectorField + ?Sized>(
-        &self,
+    /// leaving the 5th-order solution in `x_new` and `f(t + h, x_new)` in `k7`,
+    /// and returns the RMS of the scaled local error estimate.
+    fn attempt<M, F: VectorField + ?Sized>(
+        &mut self,
+        tol: &Adaptive<M>,
         field: &F,
         t: f64,
         x: &[f64],
         h: f64,
-        w: &mut Dopri5Work,
-    ) {
+    ) -> f64 {
+        self.stages(field, t, x, h);
+        self.error_norm(tol, x, h)
+    }
+
+    fn end(&self) -> &[f64] {
+        &self.x_new
+    }
+
+    fn advance(&mut self) {
+        std::mem::swap(&mut self.k1, &mut self.k7);
+    }
+}
+
+impl Dopri5Work {
+    /// Stages 2 to 7 of a step of size `h` from `(t, x)`, `k1` given.
+    fn stages<F: VectorField + ?Sized>(&mut self, field: &F, t: f64, x: &[f64], h: f64) {
+        let w = self;
         combine(&mut w.scratch, x, h, [(A21, &w.k1)]);
         field.eval(t + C2 * h, &w.scratch, &mut w.k2);
         combine(&mut w.scratch, x, h, [(A31, &w.k1), (A32, &w.k2)]);
@@ -466,7 +303,8 @@ impl Dopri5 {
 
     /// The RMS of the scaled local error estimate of the step just computed; NaN
     /// if the new state is not finite.
-    fn error_norm(&self, x: &[f64], h: f64, w: &Dopri5Work) -> f64 {
+    fn error_norm<M>(&self, tol: &Adaptive<M>, x: &[f64], h: f64) -> f64 {
+        let w = self;
         if !w.x_new.iter().all(|v| v.is_finite()) {
             return f64::NAN;
         }
@@ -477,31 +315,10 @@ impl Dopri5 {
             x.iter().zip(&w.x_new).zip(stages.zip(last))
         {
             let err = h * (E1 * k1 + E3 * k3 + E4 * k4 + E5 * k5 + E6 * k6 + E7 * k7);
-            let scaled = err / self.scale(x0, x1);
+            let scaled = err / tol.scale(x0, x1);
             sum += scaled * scaled;
         }
         (sum / x.len().max(1) as f64).sqrt()
-    }
-}
-
-/// The root mean square of `values`, zero if there are none.
-fn rms(values: impl Iterator<Item = f64>) -> f64 {
-    let (sum, n) = values.fold((0.0, 0usize), |(sum, n), v| (sum + v * v, n + 1));
-    (sum / n.max(1) as f64).sqrt()
-}
-
-/// `out = x + h sum_j a_j k_j`, the terms added in order. One pass over the
-/// components with all `N` stages at once rather than a pass per stage.
-fn combine<const N: usize>(out: &mut [f64], x: &[f64], h: f64, terms: [(f64, &[f64]); N]) {
-    let n = out.len();
-    let ha = terms.map(|(a, _)| h * a);
-    let ks = terms.map(|(_, k)| &k[..n]);
-    for (i, (o, &xi)) in out.iter_mut().zip(&x[..n]).enumerate() {
-        let mut acc = xi;
-        for (&a, k) in ha.iter().zip(&ks) {
-            acc += a * k[i];
-        }
-        *o = acc;
     }
 }
 
@@ -522,7 +339,8 @@ fn check_outputs(t0: f64, t1: f64, direction: f64, outputs: &[f64]) -> Result<()
 mod tests {
     use super::*;
     use crate::integrate::test_fields::{
-        DampedOscillator, Relaxation, VanDerPol, VAN_DER_POL_PERIOD_MU1,
+        oscillator_at_two_tolerances, DampedOscillator, Relaxation, VanDerPol,
+        VAN_DER_POL_PERIOD_MU1,
     };
 
     /// The Butcher tableau `(c, A, b5, b4)` assembled from the constants.
@@ -586,35 +404,19 @@ mod tests {
 
     #[test]
     fn damped_oscillator_matches_closed_form_at_tight_tolerance() {
-        let osc = DampedOscillator {
-            omega: 2.0,
-            zeta: 0.05,
-        };
-        let solver = Dopri5 {
-            rtol: 1e-10,
-            atol: 1e-12,
-            ..Dopri5::default()
-        };
-        let x0 = [1.0, 0.5];
-        let mut x = x0;
-        let stats = solver
-            .integrate(&osc, 0.0, &mut x, 10.0, &mut Dopri5Work::new(2))
-            .unwrap();
-        let error = max_error(&x, &osc.solution(&x0, 10.0));
-        assert!(error < 1e-9, "error {error:e}");
+        let (stats, loose) = oscillator_at_two_tolerances((1e-10, 1e-12), |osc, rtol, atol, x| {
+            let solver = Dopri5 {
+                rtol,
+                atol,
+                ..Dopri5::default()
+            };
+            let mut work = Dopri5Work::new(2);
+            solver.integrate(osc, 0.0, x, 10.0, &mut work).unwrap()
+        });
         // Fifth-order local error: 1e5 times tighter tolerances need about
         // (1e5)^(1/5) = 10 times as many steps.
-        let mut x = x0;
-        let loose = Dopri5 {
-            rtol: 1e-5,
-            atol: 1e-7,
-            ..solver
-        };
-        let loose_stats = loose
-            .integrate(&osc, 0.0, &mut x, 10.0, &mut Dopri5Work::new(2))
-            .unwrap();
-        let ratio = stats.steps as f64 / loose_stats.steps as f64;
-        assert!((8.0..12.5).contains(&ratio), "{stats:?} vs {loose_stats:?}");
+        let ratio = stats.steps as f64 / loose.steps as f64;
+        assert!((8.0..12.5).contains(&ratio), "{stats:?} vs {loose:?}");
         assert_eq!(stats.evaluations, 2 + 6 * (stats.steps + stats.rejected));
     }
 

@@ -1,7 +1,7 @@
 //! Vector fields with closed-form or published answers, shared by the tests of
 //! the integrators.
 
-use crate::integrate::{Dopri5, Dopri5Work};
+use crate::integrate::{Dopri5, Dopri5Work, Stats};
 use crate::vector_field::VectorField;
 
 /// The published period of the Van der Pol limit cycle for `mu = 1`.
@@ -59,6 +59,31 @@ impl VectorField for DampedOscillator {
         dx[0] = a[0] * x[0] + a[1] * x[1];
         dx[1] = a[2] * x[0] + a[3] * x[1];
     }
+}
+
+/// The oscillator `omega = 2`, `zeta = 0.05` from `(1, 0.5)` over `[0, 10]`,
+/// integrated by `integrate(oscillator, rtol, atol, x)` at the tolerances `tight` and at
+/// `rtol = 1e-5`, `atol = 1e-7`: the tight result is checked against the
+/// closed form (to 1e-9), and the two runs' statistics returned, tight first.
+pub fn oscillator_at_two_tolerances(
+    tight: (f64, f64),
+    integrate: impl Fn(&DampedOscillator, f64, f64, &mut [f64]) -> Stats,
+) -> (Stats, Stats) {
+    let osc = DampedOscillator {
+        omega: 2.0,
+        zeta: 0.05,
+    };
+    let x0 = [1.0, 0.5];
+    let mut x = x0;
+    let stats = integrate(&osc, tight.0, tight.1, &mut x);
+    let error = x
+        .iter()
+        .zip(osc.solution(&x0, 10.0))
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(error < 1e-9, "error {error:e}");
+    let mut x = x0;
+    (stats, integrate(&osc, 1e-5, 1e-7, &mut x))
 }
 
 /// `x' = -k (x - cos t)`: relaxation towards a moving target, non-autonomous.

@@ -15,14 +15,14 @@ use crate::floquet::{
     collocated_multipliers, hill_multipliers, orbit_multipliers, Multipliers, Projection,
 };
 use crate::hb::{HarmonicBalance, Part};
-use crate::integrate::{Dopri5, GaussLegendre};
+use crate::integrate::{Dop853, GaussLegendre};
 
 /// How Floquet multipliers are computed at each point.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum FloquetMethod {
     /// Eigenvalues of the monodromy matrix from the variational equations along
     /// the HB orbit, integrated by this solver.
-    Monodromy(Dopri5),
+    Monodromy(Dop853),
     /// The same monodromy matrix by fixed-step Gauss–Legendre collocation, the
     /// step count chosen by step doubling and carried from point to point.
     Collocation(GaussLegendre),
@@ -55,13 +55,15 @@ impl FloquetMethod {
 }
 
 impl Default for FloquetMethod {
-    /// Monodromy by DOPRI5 at `rtol = 1e-8`: multipliers to about 1e-8, far below
-    /// the HB error of the accuracy norm anywhere but next to a Hopf point.
+    /// Monodromy by DOP853 at `rtol = 3e-9`: on the traveling joint's branch the
+    /// multipliers are within 5.7e-8 of a tight integration at every point (the
+    /// near-double pair at a fold being the worst), far below the HB error of the
+    /// accuracy norm anywhere but next to a Hopf point (docs/floquet.md).
     fn default() -> Self {
-        FloquetMethod::Monodromy(Dopri5 {
-            rtol: 1e-8,
-            atol: 1e-10,
-            ..Dopri5::default()
+        FloquetMethod::Monodromy(Dop853 {
+            rtol: 3e-9,
+            atol: 3e-11,
+            ..Dop853::default()
         })
     }
 }

@@ -3,7 +3,7 @@
 //! matrix's (time integration) on the forced Duffing oscillator's response curve,
 //! with their convergence in the harmonics of the Hill matrix.
 
-use continuation::integrate::Dopri5;
+use continuation::integrate::Dop853;
 use continuation::periodic::{
     branch_from_point, solve_cycle, CyclePoint, FloquetMethod, PeriodicBranch, PeriodicSettings,
 };
@@ -101,10 +101,10 @@ fn the_duffing_response_has_the_monodromy_multipliers_verdicts_and_folds() {
 fn duffing_multipliers_converge_with_the_hill_harmonics() {
     let br = response(FloquetMethod::default());
     let family = |w: f64| DUFFING.system(w);
-    let tight = FloquetMethod::Monodromy(Dopri5 {
+    let tight = FloquetMethod::Monodromy(Dop853 {
         rtol: 1e-12,
         atol: 1e-14,
-        ..Dopri5::default()
+        ..Dop853::default()
     });
     let picks: Vec<&CyclePoint> = br.points.iter().step_by(br.points.len() / 6).collect();
     let at = |p: &CyclePoint, floquet| {

@@ -70,7 +70,7 @@ impl<'de> Deserialize<'de> for HarmonicsChoice {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum FloquetChoice {
-    /// Monodromy matrix by DOPRI5 on the variational equations.
+    /// Monodromy matrix by DOP853 on the variational equations.
     #[default]
     Monodromy,
     /// Hill's method on the HB Jacobian.
@@ -78,7 +78,7 @@ pub enum FloquetChoice {
     /// The Koopman-Hill projection of the Hill matrix's exponential.
     KoopmanHill,
     /// Monodromy matrix by fixed-step Gauss-Legendre collocation (order 6) with
-    /// step doubling: tighter than DOPRI5's default, and slower.
+    /// step doubling: tighter than the monodromy default, and slower.
     GaussLegendre,
 }
 

@@ -39,7 +39,7 @@ pub fn equilibrium(c: &Continuation, ro: f64) -> EquilibriumSettings {
 /// The Floquet method of a job's `floquet` choice for cycles of `harmonics` harmonics.
 pub fn floquet(choice: FloquetChoice, harmonics: usize) -> FloquetMethod {
     match choice {
-        // The continuation crate's default: DOPRI5 at rtol 1e-8, atol 1e-10.
+        // The continuation crate's default: DOP853 at rtol 3e-9, atol 3e-11.
         FloquetChoice::Monodromy => FloquetMethod::default(),
         FloquetChoice::Hill => FloquetMethod::Hill,
         FloquetChoice::KoopmanHill => FloquetMethod::koopman_hill(harmonics),
