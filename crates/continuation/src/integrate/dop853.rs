@@ -177,8 +177,10 @@ pub struct Dop853Work {
     k: [Vec<f64>; STAGES + 1],
     /// The 8th-order solution at the end of the attempted step.
     x_new: Vec<f64>,
-    /// Stage arguments.
+    /// Stage arguments; the 5th-order error estimate after the stages.
     scratch: Vec<f64>,
+    /// The 3rd-order error estimate.
+    spare: Vec<f64>,
 }
 
 impl Dop853Work {
@@ -188,6 +190,7 @@ impl Dop853Work {
             k: std::array::from_fn(|_| vec![0.0; dim]),
             x_new: vec![0.0; dim],
             scratch: vec![0.0; dim],
+            spare: vec![0.0; dim],
         }
     }
 
@@ -212,20 +215,26 @@ impl Dop853Work {
 
     /// The combined error norm of the step just computed; NaN if the new state
     /// is not finite.
-    fn error_norm<M>(&self, tol: &Adaptive<M>, x: &[f64], h: f64) -> f64 {
+    fn error_norm<M>(&mut self, tol: &Adaptive<M>, x: &[f64], h: f64) -> f64 {
         if !self.x_new.iter().all(|v| v.is_finite()) {
             return f64::NAN;
         }
-        let (mut err5, mut err3) = (0.0, 0.0);
-        for (i, (&x0, &x1)) in x.iter().zip(&self.x_new).enumerate() {
-            let (mut e5, mut e3) = (0.0, 0.0);
-            for j in WEIGHTED {
-                e5 += E5[j] * self.k[j][i];
-                e3 += E3[j] * self.k[j][i];
+        // The two estimates' increments, summed stage by stage over all the
+        // components at once.
+        let (e5, e3) = (&mut self.scratch, &mut self.spare);
+        e5.fill(0.0);
+        e3.fill(0.0);
+        for j in WEIGHTED {
+            for ((a, b), &k) in e5.iter_mut().zip(e3.iter_mut()).zip(&self.k[j]) {
+                *a += E5[j] * k;
+                *b += E3[j] * k;
             }
+        }
+        let (mut err5, mut err3) = (0.0, 0.0);
+        for (((&x0, &x1), &a), &b) in x.iter().zip(&self.x_new).zip(e5.iter()).zip(e3.iter()) {
             let inverse = 1.0 / tol.scale(x0, x1);
-            err5 += (e5 * inverse) * (e5 * inverse);
-            err3 += (e3 * inverse) * (e3 * inverse);
+            err5 += (a * inverse) * (a * inverse);
+            err3 += (b * inverse) * (b * inverse);
         }
         let denominator = err5 + 0.01 * err3;
         let denominator = if denominator > 0.0 { denominator } else { 1.0 };
