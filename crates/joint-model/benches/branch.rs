@@ -1,7 +1,7 @@
 //! The traveling joint's xc study with the reference parameters (docs/model.md
 //! section 7): the equilibrium branch with its two Hopf points, and the whole
 //! cycle branch from the first Hopf point back to the second, n = 5, with Floquet
-//! multipliers at every point by monodromy (adaptive DOPRI5 and fixed-step
+//! multipliers at every point by monodromy (adaptive DOP853 and fixed-step
 //! Gauss–Legendre collocation), by Hill's method and by the Koopman-Hill
 //! projection. Target for a cycle branch: under 50 ms on one core.
 

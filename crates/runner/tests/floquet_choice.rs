@@ -1,4 +1,4 @@
-//! `floquet = "gauss_legendre"` on the xc study against the default DOPRI5
+//! `floquet = "gauss_legendre"` on the xc study against the default (DOP853)
 //! monodromy: two integrators of the variational equation, one fixed-step
 //! collocation and one adaptive, must give the same stability at every point of
 //! the cycle branch, the same special points, and the folds to 1e-9.

@@ -99,7 +99,7 @@ pub(super) struct Control {
     pub max_factor: f64,
     pub beta: f64,
     pub exponent: f64,
-    /// `1 / q` for the local error order `q` the starting step aims at.
+    /// `1 / q` for the order `q` of the method, which the starting step assumes.
     pub start_exponent: f64,
 }
 
@@ -107,9 +107,6 @@ pub(super) struct Control {
 pub(super) trait EmbeddedPair {
     /// Its controller.
     const CONTROL: Control;
-    /// Field evaluations of an attempted step (the first stage is the previous
-    /// step's last evaluation).
-    const EVALUATIONS: usize;
 
     /// The dimension the buffers were made for.
     fn dim(&self) -> usize;
@@ -117,9 +114,11 @@ pub(super) trait EmbeddedPair {
     fn start(&mut self) -> &mut [f64];
     /// `k1` and two free buffers, for the Euler probe of the starting step.
     fn probe(&mut self) -> (&[f64], &mut [f64], &mut [f64]);
-    /// Attempts the step `(t, x) -> t + h`: the stages, the new state and the
-    /// field there; returns the scaled error norm, NaN where the new state is not
-    /// finite.
+    /// Attempts the step `(t, x) -> t + h`: the stages and the new state, and the
+    /// field there where the step is accepted (or the error estimate needs it).
+    /// Returns the scaled error norm, NaN where the new state or the field there
+    /// is not finite, and the field evaluations made (the first stage is the
+    /// previous step's last evaluation).
     fn attempt<M, F: VectorField + ?Sized>(
         &mut self,
         tol: &Adaptive<M>,
@@ -127,7 +126,7 @@ pub(super) trait EmbeddedPair {
         t: f64,
         x: &[f64],
         h: f64,
-    ) -> f64;
+    ) -> (f64, usize);
     /// The attempted step's end state.
     fn end(&self) -> &[f64];
     /// Makes the accepted step's last evaluation the next step's first.
@@ -141,9 +140,7 @@ pub(super) trait EmbeddedPair {
 ///
 /// On error `x` holds the state at the time the error reports.
 ///
-/// # Panics
-///
-/// If `x` or the pair's buffers do not have the field's dimension.
+/// The caller checks the dimensions first ([`check_dimensions`]).
 pub(super) fn run<M, F, P, S>(
     tol: &Adaptive<M>,
     field: &F,
@@ -158,16 +155,6 @@ where
     P: EmbeddedPair,
     S: FnMut(f64, f64, f64, &[f64], &mut P),
 {
-    assert_eq!(
-        x.len(),
-        field.dim(),
-        "state length differs from the field's dimension"
-    );
-    assert_eq!(
-        pair.dim(),
-        field.dim(),
-        "work buffers differ from the field's dimension"
-    );
     let control = P::CONTROL;
     let mut stats = Stats::default();
     if t0 == t1 {
@@ -216,8 +203,8 @@ where
             h = t1 - t;
         }
 
-        let err = pair.attempt(tol, field, t, x, h);
-        stats.evaluations += P::EVALUATIONS;
+        let (err, evaluations) = pair.attempt(tol, field, t, x, h);
+        stats.evaluations += evaluations;
 
         if !err.is_finite() {
             // Too long a step can overflow a polynomial field: shrink hard and retry.
@@ -258,6 +245,25 @@ where
         last_rejected = false;
         h = h_new;
     }
+}
+
+/// Panics unless `x` and the pair's buffers have the field's dimension: a
+/// caller's mistake, checked before anything else.
+pub(super) fn check_dimensions<F: VectorField + ?Sized, P: EmbeddedPair>(
+    field: &F,
+    x: &[f64],
+    pair: &P,
+) {
+    assert_eq!(
+        x.len(),
+        field.dim(),
+        "state length differs from the field's dimension"
+    );
+    assert_eq!(
+        pair.dim(),
+        field.dim(),
+        "work buffers differ from the field's dimension"
+    );
 }
 
 /// Hairer's starting step (`HINIT`): a step from the size of `x` and `f`,

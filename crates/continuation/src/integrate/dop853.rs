@@ -3,13 +3,14 @@
 //! twelve stages of order 8, the solution advancing with the 8th-order weights,
 //! and the local error estimated from the embedded 5th- and 3rd-order results
 //! combined as `err5^2 / sqrt(err5^2 + 0.01 err3^2)`, which keeps the estimate
-//! honest where the 5th-order one is accidentally small. FSAL: a step costs
-//! twelve evaluations. No dense output.
+//! honest where the 5th-order one is accidentally small. FSAL: an accepted
+//! step costs twelve evaluations (the last, at the new state, is the next
+//! step's first), a rejected one eleven. No dense output.
 //!
 //! It integrates the monodromy matrix of a harmonic-balance orbit
-//! ([`crate::floquet::orbit_multipliers`]): for the smooth variational
-//! equation at a tolerance of 1e-8 it takes about half the evaluations of
-//! [`super::Dopri5`], with a smaller error (docs/floquet.md).
+//! ([`crate::floquet::orbit_multipliers`]): on the traveling joint's branch, at
+//! the default rtol 3e-9 it takes about half the evaluations of
+//! [`super::Dopri5`] at rtol 1e-8 for the same accuracy (docs/floquet.md).
 
 // The tableau's constants are Hairer's published digits, kept as printed.
 #![allow(clippy::excessive_precision)]
@@ -164,6 +165,7 @@ impl Adaptive<DormandPrince853> {
         t1: f64,
         work: &mut Dop853Work,
     ) -> Result<Stats, IntegrateError> {
+        adaptive::check_dimensions(field, x, work);
         self.check(t0, t1)?;
         adaptive::run(self, field, t0, x, t1, work, |_, _, _, _, _| {})
     }
@@ -173,7 +175,7 @@ impl Adaptive<DormandPrince853> {
 /// never allocates.
 #[derive(Debug, Clone)]
 pub struct Dop853Work {
-    /// The stages `k_1 .. k_12`, then `f(t + h, x_new)`.
+    /// The stages `k_1 .. k_12`, then `f(t + h, x_new)` (of an accepted step).
     k: [Vec<f64>; STAGES + 1],
     /// The 8th-order solution at the end of the attempted step.
     x_new: Vec<f64>,
@@ -192,6 +194,11 @@ impl Dop853Work {
             scratch: vec![0.0; dim],
             spare: vec![0.0; dim],
         }
+    }
+
+    /// The dimension the buffers were made for.
+    pub fn dim(&self) -> usize {
+        self.x_new.len()
     }
 
     /// Stage `i` (`1 <= i < 12`) from the `N` nonzero weights of row `i` of `A`,
@@ -253,10 +260,9 @@ impl EmbeddedPair for Dop853Work {
         exponent: 0.125,
         start_exponent: 0.125,
     };
-    const EVALUATIONS: usize = STAGES;
 
     fn dim(&self) -> usize {
-        self.x_new.len()
+        Dop853Work::dim(self)
     }
 
     fn start(&mut self) -> &mut [f64] {
@@ -275,7 +281,7 @@ impl EmbeddedPair for Dop853Work {
         t: f64,
         x: &[f64],
         h: f64,
-    ) -> f64 {
+    ) -> (f64, usize) {
         let step = (t, x, h);
         self.stage(field, step, 1, [0]);
         self.stage(field, step, 2, [0, 1]);
@@ -291,9 +297,17 @@ impl EmbeddedPair for Dop853Work {
         let k = &self.k;
         let weights = WEIGHTED.map(|j| (B[j], &k[j][..]));
         combine(&mut self.x_new, x, h, weights);
+        let err = self.error_norm(tol, x, h);
+        if err.is_nan() || err > 1.0 {
+            // Rejected (or not finite): the field at the new state is not needed.
+            return (err, STAGES - 1);
+        }
         let (_, last) = self.k.split_at_mut(STAGES);
         field.eval(t + h, &self.x_new, &mut last[0]);
-        self.error_norm(tol, x, h)
+        if !last[0].iter().all(|v| v.is_finite()) {
+            return (f64::NAN, STAGES);
+        }
+        (err, STAGES)
     }
 
     fn end(&self) -> &[f64] {
@@ -308,8 +322,11 @@ impl EmbeddedPair for Dop853Work {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::cell::Cell;
+
     use crate::integrate::test_fields::{
-        oscillator_at_two_tolerances, DampedOscillator, VanDerPol, VAN_DER_POL_PERIOD_MU1,
+        oscillator_at_two_tolerances, DampedOscillator, Decay, Relaxation, VanDerPol,
+        VAN_DER_POL_PERIOD_MU1,
     };
 
     /// `sum_i w_i c_i^(q - 1)` for `q = 1, 2, ..`.
@@ -377,20 +394,107 @@ mod tests {
 
     #[test]
     fn damped_oscillator_matches_closed_form_with_eighth_order_steps() {
+        let calls = Cell::new(0);
         let (stats, loose) = oscillator_at_two_tolerances((1e-11, 1e-13), |osc, rtol, atol, x| {
             let solver = Dop853 {
                 rtol,
                 atol,
                 ..Dop853::default()
             };
+            let counted = Counted {
+                field: osc,
+                calls: &calls,
+            };
+            calls.set(0);
             let mut work = Dop853Work::new(2);
-            solver.integrate(osc, 0.0, x, 10.0, &mut work).unwrap()
+            let stats = solver.integrate(&counted, 0.0, x, 10.0, &mut work).unwrap();
+            // The field's own count: the start, the starting-step probe, twelve
+            // an accepted step and eleven a rejected one.
+            assert_eq!(calls.get(), stats.evaluations);
+            assert_eq!(
+                stats.evaluations,
+                2 + 12 * stats.steps + 11 * stats.rejected
+            );
+            stats
         });
         // Eighth-order local error: 1e6 times tighter tolerances need about
         // (1e6)^(1/8) = 5.6 times as many steps.
         let ratio = stats.steps as f64 / loose.steps as f64;
         assert!((4.0..7.5).contains(&ratio), "{stats:?} vs {loose:?}");
-        assert_eq!(stats.evaluations, 2 + 12 * (stats.steps + stats.rejected));
+    }
+
+    /// A field that counts its evaluations.
+    struct Counted<'a, F> {
+        field: &'a F,
+        calls: &'a Cell<usize>,
+    }
+
+    impl<F: VectorField> VectorField for Counted<'_, F> {
+        fn dim(&self) -> usize {
+            self.field.dim()
+        }
+
+        fn eval(&self, t: f64, x: &[f64], dx: &mut [f64]) {
+            self.calls.set(self.calls.get() + 1);
+            self.field.eval(t, x, dx);
+        }
+    }
+
+    #[test]
+    fn a_forced_relaxation_matches_closed_form_at_the_stage_times() {
+        // Non-autonomous: a stage evaluated at the wrong time shows here.
+        let relax = Relaxation { k: 0.5 };
+        let mut x = [2.0];
+        let (t0, t1) = (0.3, 0.3 + 3.0 * std::f64::consts::TAU);
+        Dop853 {
+            rtol: 1e-11,
+            atol: 1e-13,
+            ..Dop853::default()
+        }
+        .integrate(&relax, t0, &mut x, t1, &mut Dop853Work::new(1))
+        .unwrap();
+        let error = (x[0] - relax.solution(2.0, t0, t1)).abs();
+        assert!(error < 1e-10, "error {error:e}");
+    }
+
+    #[test]
+    fn the_error_norm_is_hairers() {
+        // One step of x' = -x from (1, -3) (the stages of a linear field
+        // follow from the tableau alone): the norm built here term by term
+        // from the stage values against the implementation's.
+        let (h, x0) = (0.7, [1.0, -3.0]);
+        let tol = Dop853 {
+            rtol: 1e-6,
+            atol: 1e-9,
+            ..Dop853::default()
+        };
+        let mut work = Dop853Work::new(2);
+        Decay.eval(0.0, &x0, work.start());
+        let (err, _) = work.attempt(&tol, &Decay, 0.0, &x0, h);
+        // The stages of a linear scalar field: k_i = -(x0 + h sum_j a_ij k_j).
+        let mut k = [[0.0; 2]; STAGES];
+        for i in 0..STAGES {
+            for d in 0..2 {
+                let arg: f64 = x0[d] + h * (0..i).map(|j| A[i][j] * k[j][d]).sum::<f64>();
+                k[i][d] = -arg;
+            }
+        }
+        let (mut s5, mut s3) = (0.0, 0.0);
+        for d in 0..2 {
+            let new = x0[d] + h * (0..STAGES).map(|j| B[j] * k[j][d]).sum::<f64>();
+            let scale = 1e-9 + 1e-6 * x0[d].abs().max(new.abs());
+            let e5: f64 = (0..STAGES).map(|j| E5[j] * k[j][d]).sum();
+            let e3: f64 = (0..STAGES).map(|j| E3[j] * k[j][d]).sum();
+            s5 += (e5 / scale).powi(2);
+            s3 += (e3 / scale).powi(2);
+        }
+        let expected = h * s5 / (2.0 * (s5 + 0.01 * s3)).sqrt();
+        // The estimates are small differences of order-one stages: their
+        // rounding, summed in another order here, is about 1e-10 of them.
+        assert!(
+            (err - expected).abs() <= 1e-6 * expected,
+            "{err:e} vs {expected:e}"
+        );
     }
 
     #[test]

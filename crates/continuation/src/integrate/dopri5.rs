@@ -179,6 +179,7 @@ impl Adaptive<DormandPrince54> {
         F: VectorField + ?Sized,
         O: FnMut(f64, &[f64]),
     {
+        adaptive::check_dimensions(field, x, work);
         self.check(t0, t1)?;
         let direction = if t1 >= t0 { 1.0 } else { -1.0 };
         check_outputs(t0, t1, direction, outputs)?;
@@ -213,7 +214,6 @@ impl EmbeddedPair for Dopri5Work {
         exponent: EXPONENT,
         start_exponent: 0.2,
     };
-    const EVALUATIONS: usize = 6;
 
     fn dim(&self) -> usize {
         Dopri5Work::dim(self)
@@ -237,9 +237,9 @@ impl EmbeddedPair for Dopri5Work {
         t: f64,
         x: &[f64],
         h: f64,
-    ) -> f64 {
+    ) -> (f64, usize) {
         self.stages(field, t, x, h);
-        self.error_norm(tol, x, h)
+        (self.error_norm(tol, x, h), 6)
     }
 
     fn end(&self) -> &[f64] {

@@ -24,7 +24,7 @@ mod dopri5;
 mod error;
 mod gauss;
 #[cfg(test)]
-mod test_fields;
+pub(crate) mod test_fields;
 
 pub use adaptive::{Adaptive, Stats};
 pub use dop853::{Dop853, Dop853Work, DormandPrince853};

@@ -86,6 +86,20 @@ pub fn oscillator_at_two_tolerances(
     (stats, integrate(&osc, 1e-5, 1e-7, &mut x))
 }
 
+/// `x' = -x` in two components: every start comes to rest at 0.
+pub struct Decay;
+
+impl VectorField for Decay {
+    fn dim(&self) -> usize {
+        2
+    }
+
+    fn eval(&self, _t: f64, x: &[f64], dx: &mut [f64]) {
+        dx[0] = -x[0];
+        dx[1] = -x[1];
+    }
+}
+
 /// `x' = -k (x - cos t)`: relaxation towards a moving target, non-autonomous.
 pub struct Relaxation {
     pub k: f64,

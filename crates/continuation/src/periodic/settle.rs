@@ -182,6 +182,7 @@ fn recurrence(states: &[Vec<f64>], distance: f64, max_crossings: usize) -> Optio
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::integrate::test_fields::Decay;
 
     /// The Van der Pol oscillator `x'' - mu (1 - x^2) x' + x = 0`.
     struct VanDerPol(f64);
@@ -194,20 +195,6 @@ mod tests {
         fn eval(&self, _t: f64, x: &[f64], dx: &mut [f64]) {
             dx[0] = x[1];
             dx[1] = self.0 * (1.0 - x[0] * x[0]) * x[1] - x[0];
-        }
-    }
-
-    /// `x' = -x`: every start comes to rest at 0.
-    struct Decay;
-
-    impl VectorField for Decay {
-        fn dim(&self) -> usize {
-            2
-        }
-
-        fn eval(&self, _t: f64, x: &[f64], dx: &mut [f64]) {
-            dx[0] = -x[0];
-            dx[1] = -x[1];
         }
     }
 
