@@ -106,11 +106,16 @@ fn multipliers_converge_to_the_monodromy_ones_with_the_hill_harmonics() {
 #[test]
 fn collocated_multipliers_meet_the_tight_integration_at_every_point() {
     let collocation = FloquetMethod::Collocation(GaussLegendre::default());
+    // The default monodromy (DOP853) is measured against tight collocation, the
+    // collocation against tight DOP853: each against the other method.
+    let tight_collocation = FloquetMethod::Collocation(GaussLegendre {
+        tolerance: 1e-13,
+        ..GaussLegendre::default()
+    });
     let (mut worst, mut default) = (0.0_f64, 0.0_f64);
     for p in &monodromy_branch().points {
-        let reference = resolve(p, tight());
-        worst = worst.max(distance(&resolve(p, collocation), &reference));
-        default = default.max(distance(p, &reference));
+        worst = worst.max(distance(&resolve(p, collocation), &resolve(p, tight())));
+        default = default.max(distance(p, &resolve(p, tight_collocation)));
     }
     eprintln!("joint, n = 5: collocation {worst:.2e}, default monodromy {default:.2e}");
     assert!(worst < 1e-8, "collocation {worst:e}");

@@ -254,65 +254,72 @@ impl EmbeddedPair for Dopri5Work {
 impl Dopri5Work {
     /// Stages 2 to 7 of a step of size `h` from `(t, x)`, `k1` given.
     fn stages<F: VectorField + ?Sized>(&mut self, field: &F, t: f64, x: &[f64], h: f64) {
-        let w = self;
-        combine(&mut w.scratch, x, h, [(A21, &w.k1)]);
-        field.eval(t + C2 * h, &w.scratch, &mut w.k2);
-        combine(&mut w.scratch, x, h, [(A31, &w.k1), (A32, &w.k2)]);
-        field.eval(t + C3 * h, &w.scratch, &mut w.k3);
+        combine(&mut self.scratch, x, h, [(A21, &self.k1)]);
+        field.eval(t + C2 * h, &self.scratch, &mut self.k2);
+        combine(&mut self.scratch, x, h, [(A31, &self.k1), (A32, &self.k2)]);
+        field.eval(t + C3 * h, &self.scratch, &mut self.k3);
         combine(
-            &mut w.scratch,
+            &mut self.scratch,
             x,
             h,
-            [(A41, &w.k1), (A42, &w.k2), (A43, &w.k3)],
+            [(A41, &self.k1), (A42, &self.k2), (A43, &self.k3)],
         );
-        field.eval(t + C4 * h, &w.scratch, &mut w.k4);
+        field.eval(t + C4 * h, &self.scratch, &mut self.k4);
         combine(
-            &mut w.scratch,
-            x,
-            h,
-            [(A51, &w.k1), (A52, &w.k2), (A53, &w.k3), (A54, &w.k4)],
-        );
-        field.eval(t + C5 * h, &w.scratch, &mut w.k5);
-        combine(
-            &mut w.scratch,
+            &mut self.scratch,
             x,
             h,
             [
-                (A61, &w.k1),
-                (A62, &w.k2),
-                (A63, &w.k3),
-                (A64, &w.k4),
-                (A65, &w.k5),
+                (A51, &self.k1),
+                (A52, &self.k2),
+                (A53, &self.k3),
+                (A54, &self.k4),
             ],
         );
-        field.eval(t + h, &w.scratch, &mut w.k6);
+        field.eval(t + C5 * h, &self.scratch, &mut self.k5);
         combine(
-            &mut w.x_new,
+            &mut self.scratch,
             x,
             h,
             [
-                (A71, &w.k1),
-                (A73, &w.k3),
-                (A74, &w.k4),
-                (A75, &w.k5),
-                (A76, &w.k6),
+                (A61, &self.k1),
+                (A62, &self.k2),
+                (A63, &self.k3),
+                (A64, &self.k4),
+                (A65, &self.k5),
             ],
         );
-        field.eval(t + h, &w.x_new, &mut w.k7);
+        field.eval(t + h, &self.scratch, &mut self.k6);
+        combine(
+            &mut self.x_new,
+            x,
+            h,
+            [
+                (A71, &self.k1),
+                (A73, &self.k3),
+                (A74, &self.k4),
+                (A75, &self.k5),
+                (A76, &self.k6),
+            ],
+        );
+        field.eval(t + h, &self.x_new, &mut self.k7);
     }
 
     /// The RMS of the scaled local error estimate of the step just computed; NaN
     /// if the new state is not finite.
     fn error_norm<M>(&self, tol: &Adaptive<M>, x: &[f64], h: f64) -> f64 {
-        let w = self;
-        if !w.x_new.iter().all(|v| v.is_finite()) {
+        if !self.x_new.iter().all(|v| v.is_finite()) {
             return f64::NAN;
         }
-        let stages = w.k1.iter().zip(&w.k3).zip(w.k4.iter().zip(&w.k5));
-        let last = w.k6.iter().zip(&w.k7);
+        let stages = self
+            .k1
+            .iter()
+            .zip(&self.k3)
+            .zip(self.k4.iter().zip(&self.k5));
+        let last = self.k6.iter().zip(&self.k7);
         let mut sum = 0.0;
         for ((&x0, &x1), (((k1, k3), (k4, k5)), (k6, k7))) in
-            x.iter().zip(&w.x_new).zip(stages.zip(last))
+            x.iter().zip(&self.x_new).zip(stages.zip(last))
         {
             let err = h * (E1 * k1 + E3 * k3 + E4 * k4 + E5 * k5 + E6 * k6 + E7 * k7);
             let scaled = err / tol.scale(x0, x1);
