@@ -1,6 +1,6 @@
 //! The Koopman-Hill projection and the fixed-step (Gauss–Legendre) monodromy on
 //! the traveling joint's cycle branch (reference parameters, xc at yc = 2, n = 5)
-//! against the monodromy matrix from adaptive time integration: the multipliers
+//! against the monodromy matrix from time integration: the multipliers
 //! at every point, the accuracy norm, the stability verdicts, and the located
 //! folds and tori of the branch followed with each.
 
@@ -119,13 +119,14 @@ fn collocated_multipliers_meet_the_tight_integration_at_every_point() {
     }
     eprintln!("joint, n = 5: collocation {worst:.2e}, default monodromy {default:.2e}");
     assert!(worst < 1e-8, "collocation {worst:e}");
-    // The default (DOP853, rtol 3e-9) is as close as the DOPRI5 at rtol 1e-8 it
-    // replaced, whose worst point was 6.4e-8 away (the near-double multiplier
-    // pair at the fold xc = -1.667); DOP853 at rtol 1e-8 would be 1.1e-7 away.
+    // The default (DOP853 in equal steps within rtol 3e-9, 2.2e-8 away) is as
+    // close as the adaptive DOPRI5 at rtol 1e-8 it replaced, whose worst point
+    // was 6.4e-8 away (the near-double multiplier pair at the fold xc =
+    // -1.667); at rtol 1e-8 it would be 8.0e-8 away.
     assert!(default < 6.4e-8, "default monodromy {default:e}");
     assert!(
         worst < default,
-        "collocation {worst:e} vs adaptive {default:e}"
+        "collocation {worst:e} vs DOP853 {default:e}"
     );
 }
 

@@ -9,10 +9,12 @@ mod koopman_hill;
 mod memo;
 mod multipliers;
 mod orbit;
+mod stages;
 
 pub use hill::{hill_multipliers, HillError};
 pub use koopman_hill::KoopmanHillError;
 pub(crate) use koopman_hill::Projection;
 pub(crate) use memo::FloquetMemo;
 pub use multipliers::{Crossing, Multipliers, Signature};
-pub use orbit::{collocated_multipliers, orbit_multipliers};
+pub use orbit::collocated_multipliers;
+pub(crate) use orbit::orbit_multipliers;

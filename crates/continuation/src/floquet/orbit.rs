@@ -12,19 +12,21 @@
 //! `u_HB(0)` keeps unstable cycles well defined.
 //!
 //! `K_t(t)` is itself a trigonometric polynomial (degree `(d - 1) n` for terms of
-//! degree `d`); its Fourier coefficients are computed once, so an evaluation of the
-//! variational field is a short cosine series and a few small matrix products.
+//! degree `d`); its Fourier coefficients are computed once per orbit. DOP853 in
+//! equal steps of the phase takes it at the stage phases from one matrix
+//! product with a table of harmonics (`stages`); Gauss–Legendre collocation
+//! sums the series at its own nodes.
 
-use std::cell::RefCell;
 use std::f64::consts::PI;
 
-use faer::{c64, Mat};
+use faer::{c64, Mat, MatRef};
 
+use super::memo::FloquetMemo;
+use super::stages::{InPhase, StageTable};
 use crate::arclength::ProblemError;
 use crate::hb::HarmonicBalance;
 use crate::integrate::{Dop853, Dop853Work, GaussLegendre, IntegrateError, LinearSecondOrder};
 use crate::polynomial::PolynomialSystem;
-use crate::vector_field::VectorField;
 
 /// The variational field along an HB orbit; the state is `Phi` (`2N x 2N`,
 /// row-major).
@@ -36,10 +38,6 @@ struct AlongOrbit {
     series: Vec<f64>,
     /// `M^-1 C`, row-major.
     minv_c: Vec<f64>,
-    /// The last evaluation time and `M^-1 K_t` there: DOP853's twelfth stage and
-    /// the evaluation at the new state both sit at the step's end, so the second
-    /// finds it here.
-    last: RefCell<(f64, Vec<f64>)>,
 }
 
 impl AlongOrbit {
@@ -89,71 +87,14 @@ impl AlongOrbit {
             omega,
             series,
             minv_c: (0..n * n).map(|k| minv_c[(k / n, k % n)]).collect(),
-            last: RefCell::new((f64::NAN, vec![0.0; n * n])),
         })
     }
 
-    /// Writes `M^-1 K_t(t)` into `b`: the series summed harmonic by harmonic in
-    /// order, `cos k wt` and `sin k wt` from `cos wt`, `sin wt` by the
-    /// angle-addition recurrence (one `sin_cos` a call, no table).
-    #[inline(always)]
-    fn stiffness_at(&self, nn: usize, t: f64, b: &mut [f64]) {
-        let (constant, harmonics) = self.series.split_at(nn);
-        b.copy_from_slice(constant);
-        let (s1, c1) = (self.omega * t).sin_cos();
-        let (mut s, mut c) = (s1, c1);
-        for pair in harmonics.chunks_exact(2 * nn) {
-            let (cos_k, sin_k) = pair.split_at(nn);
-            for ((out, &a), &bs) in b.iter_mut().zip(cos_k).zip(sin_k) {
-                *out += c * a;
-                *out += s * bs;
-            }
-            (s, c) = (s * c1 + c * s1, c * c1 - s * s1);
-        }
-    }
-
-    /// [`VectorField::eval`] for `n` degrees of freedom; inlined where `n` is a
-    /// literal, so that the small loops over `n` and `2 n` are unrolled.
-    #[inline(always)]
-    fn eval_dofs(&self, n: usize, t: f64, phi: &[f64], dphi: &mut [f64]) {
-        let cols = 2 * n;
-        let mut last = self.last.borrow_mut();
-        let (t_last, b) = &mut *last;
-        let b = &mut b[..n * n];
-        if t != *t_last {
-            self.stiffness_at(n * n, t, b);
-            *t_last = t;
-        }
-        let (top, bottom) = phi.split_at(n * cols);
-        let (dtop, dbottom) = dphi.split_at_mut(n * cols);
-        dtop.copy_from_slice(bottom);
-        let rows = b.chunks_exact(n).zip(self.minv_c.chunks_exact(n));
-        for (out, (b_row, c_row)) in dbottom.chunks_exact_mut(cols).zip(rows) {
-            out.fill(0.0);
-            let columns = top.chunks_exact(cols).zip(bottom.chunks_exact(cols));
-            for ((&bk, &bc), (pu, pv)) in b_row.iter().zip(c_row).zip(columns) {
-                for ((o, &u), &v) in out.iter_mut().zip(pu).zip(pv) {
-                    *o -= bk * u + bc * v;
-                }
-            }
-        }
-    }
-}
-
-impl VectorField for AlongOrbit {
-    fn dim(&self) -> usize {
-        4 * self.dofs * self.dofs
-    }
-
-    /// `Phi' = [[0, I], [-M^-1 K_t(t), -M^-1 C]] Phi`, specialized for the small
-    /// systems (one to three degrees of freedom) this is the hot loop of.
-    fn eval(&self, t: f64, phi: &[f64], dphi: &mut [f64]) {
-        match self.dofs {
-            1 => self.eval_dofs(1, t, phi, dphi),
-            2 => self.eval_dofs(2, t, phi, dphi),
-            3 => self.eval_dofs(3, t, phi, dphi),
-            n => self.eval_dofs(n, t, phi, dphi),
-        }
+    /// The series as a matrix: row `h` of the basis (1, cos, sin, cos 2, ...),
+    /// column `i * N + j` of `M^-1 K_t`.
+    fn series(&self) -> MatRef<'_, f64> {
+        let nn = self.dofs * self.dofs;
+        MatRef::from_row_major_slice(&self.series, self.series.len() / nn, nn)
     }
 }
 
@@ -166,8 +107,22 @@ impl LinearSecondOrder for AlongOrbit {
         &self.minv_c
     }
 
+    /// `M^-1 K_t(t)`: the series summed harmonic by harmonic in order, `cos k wt`
+    /// and `sin k wt` from `cos wt`, `sin wt` by the angle-addition recurrence.
     fn stiffness(&self, t: f64, out: &mut [f64]) {
-        self.stiffness_at(self.dofs * self.dofs, t, out);
+        let nn = self.dofs * self.dofs;
+        let (constant, harmonics) = self.series.split_at(nn);
+        out.copy_from_slice(constant);
+        let (s1, c1) = (self.omega * t).sin_cos();
+        let (mut s, mut c) = (s1, c1);
+        for pair in harmonics.chunks_exact(2 * nn) {
+            let (cos_k, sin_k) = pair.split_at(nn);
+            for ((o, &a), &b) in out.iter_mut().zip(cos_k).zip(sin_k) {
+                *o += c * a;
+                *o += s * b;
+            }
+            (s, c) = (s * c1 + c * s1, c * c1 - s * s1);
+        }
     }
 }
 
@@ -193,27 +148,175 @@ pub fn collocated_multipliers(
     matrix.eigenvalues().map_err(|_| ProblemError::Eigen)
 }
 
+/// The step count of the first equal-step monodromy of a branch: the joint's
+/// cycles need 20 to 50 DOP853 steps at the default tolerances.
+const FIRST_STEPS: usize = 24;
+
 /// The Floquet multipliers of the HB solution `q` (scaled coefficients of `hb`)
-/// with fundamental frequency `omega`, over its period `2 pi / omega`.
-pub fn orbit_multipliers(
+/// with fundamental frequency `omega`, over its period, by DOP853 (`solver`'s
+/// tolerances) in equal steps of the phase ([`InPhase`]): as many as every
+/// step's error estimate needs to meet the tolerances. The step count starts
+/// from `memo`'s (the last point's; [`FIRST_STEPS`] at a branch's first), and
+/// its table of stage harmonics is kept there while the count holds.
+///
+/// Equal steps rather than the adaptive control: the count carries over from
+/// point to point along a branch, and with it the stage phases and the table.
+/// The adaptive run takes about as many evaluations (its start ramps up from a
+/// small step, and it rejects one step in six) but each costs a sine, a
+/// cosine and the series summed.
+pub(crate) fn orbit_multipliers(
     sys: &PolynomialSystem,
     hb: &HarmonicBalance,
     q: &[f64],
     omega: f64,
     solver: Dop853,
+    memo: &mut FloquetMemo,
 ) -> Result<Vec<c64>, ProblemError> {
     let along = AlongOrbit::new(sys, hb, q, omega)?;
     let n = 2 * sys.dofs();
-    let mut phi: Vec<f64> = (0..n * n)
-        .map(|k| if k / n == k % n { 1.0 } else { 0.0 })
-        .collect();
-    solver.integrate(
-        &along,
-        0.0,
-        &mut phi,
-        2.0 * PI / omega,
-        &mut Dop853Work::new(n * n),
-    )?;
+    let harmonics = along.series().nrows() / 2;
+    let mut phi = vec![0.0; n * n];
+    let mut work = Dop853Work::new(n * n);
+    let mut count = if memo.steps == 0 {
+        FIRST_STEPS
+    } else {
+        memo.steps
+    };
+    let worst = loop {
+        let table = match memo.stages.take() {
+            Some(t) if t.steps() == count && t.fits(harmonics) => t,
+            _ => StageTable::new(count, harmonics),
+        };
+        let field = InPhase::new(sys.dofs(), along.series(), &along.minv_c, omega, &table);
+        for (k, v) in phi.iter_mut().enumerate() {
+            *v = if k / n == k % n { 1.0 } else { 0.0 };
+        }
+        let worst = solver.integrate_equal(&field, 0.0, &mut phi, 2.0 * PI, count, &mut work);
+        memo.stages = Some(table);
+        let worst = worst?;
+        if worst <= 1.0 {
+            break worst;
+        }
+        // The error norm scales as h^8: aim at half the tolerance.
+        let growth = (2.0 * worst).powf(0.125).clamp(1.1, 4.0);
+        count = ((count as f64 * growth).ceil() as usize).min(solver.max_steps.max(count + 1));
+    };
+    memo.steps = next_count(count, worst);
     let matrix = Mat::from_fn(n, n, |i, j| phi[i * n + j]);
     matrix.eigenvalues().map_err(|_| ProblemError::Eigen)
+}
+
+/// The step count for the next point after `count` steps met the tolerance
+/// with worst error norm `worst`: a tenth fewer where that would still be
+/// within half of it (the norm scales as h^8, so by 0.9^-8 = 2.3).
+fn next_count(count: usize, worst: f64) -> usize {
+    if worst < 0.5 * 0.9_f64.powi(8) {
+        ((count as f64 * 0.9).floor() as usize).max(2)
+    } else {
+        count
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::polynomial::Monomial;
+    use crate::vector_field::VectorField;
+
+    /// A 2-DOF system with a non-diagonal mass and cubic terms coupling both
+    /// coordinates, and an orbit of three harmonics.
+    fn orbit() -> (PolynomialSystem, HarmonicBalance, Vec<f64>) {
+        let cubic = |equation, coefficient, powers: [u8; 2]| Monomial {
+            equation,
+            coefficient,
+            powers: powers.to_vec(),
+        };
+        let sys = PolynomialSystem::new(
+            faer::mat![[1.0, 0.2], [0.2, 0.5]],
+            faer::mat![[0.1, 0.02], [0.02, 0.05]],
+            faer::mat![[2.0, 0.3], [-0.4, 1.0]],
+            vec![
+                cubic(0, 1.3, [3, 0]),
+                cubic(0, 0.4, [1, 2]),
+                cubic(1, -0.7, [2, 1]),
+            ],
+            vec![0.0, 0.0],
+            vec![0.0, 0.0],
+            0.0,
+        )
+        .unwrap();
+        let hb = HarmonicBalance::new(2, 3, 3, 1.0);
+        let q = (0..hb.layout().len())
+            .map(|k| 0.3 * (k as f64 * 1.37).sin())
+            .collect();
+        (sys, hb, q)
+    }
+
+    #[test]
+    fn the_stage_table_gives_the_series_at_every_stage_phase() {
+        // Phi = [I 0; 0 0] isolates dV/dtau = -M^-1 K_t(tau) / w: at each
+        // listed phase, in the integration's order, against the series summed
+        // there.
+        let (sys, hb, q) = orbit();
+        let omega = 1.3;
+        let along = AlongOrbit::new(&sys, &hb, &q, omega).unwrap();
+        let table = StageTable::new(5, along.series().nrows() / 2);
+        let field = InPhase::new(2, along.series(), &along.minv_c, omega, &table);
+        let mut phi = vec![0.0; 16];
+        phi[0] = 1.0;
+        phi[5] = 1.0;
+        let (mut dphi, mut expected) = (vec![0.0; 16], vec![0.0; 4]);
+        let phases = Dop853::equal_step_times(0.0, 2.0 * PI, 5);
+        for &tau in &phases {
+            field.eval(tau, &phi, &mut dphi);
+            along.stiffness(tau / omega, &mut expected);
+            for i in 0..2 {
+                for j in 0..2 {
+                    let got = -dphi[(2 + i) * 4 + j] * omega;
+                    let want = expected[i * 2 + j];
+                    assert!((got - want).abs() < 1e-12, "{tau}: {got} vs {want}");
+                }
+            }
+            assert!(dphi[..8].iter().all(|&v| v == 0.0));
+        }
+        // The step's end again (the new state's evaluation) is still found; a
+        // phase off the table gives no number.
+        field.eval(*phases.last().unwrap(), &phi, &mut dphi);
+        assert!(dphi.iter().all(|v| v.is_finite()));
+        field.eval(0.5, &phi, &mut dphi);
+        assert!(dphi.iter().all(|v| v.is_nan()));
+    }
+
+    #[test]
+    fn equal_steps_give_the_adaptive_monodromy_and_carry_their_count() {
+        // Independent: Gauss–Legendre collocation of the same variational
+        // equation (implicit, its step count chosen by step doubling), tight.
+        let (sys, hb, q) = orbit();
+        let omega = 1.3;
+        let solver = Dop853 {
+            rtol: 1e-10,
+            atol: 1e-12,
+            ..Dop853::default()
+        };
+        let mut memo = FloquetMemo::default();
+        let values = orbit_multipliers(&sys, &hb, &q, omega, solver, &mut memo).unwrap();
+        let first = memo.steps;
+        assert!(first > 0 && memo.stages.as_ref().map(StageTable::steps) == Some(first));
+        let tight = GaussLegendre {
+            tolerance: 1e-13,
+            ..GaussLegendre::default()
+        };
+        let reference = collocated_multipliers(&sys, &hb, &q, omega, tight, &mut 0).unwrap();
+        let by_real = |mut v: Vec<c64>| {
+            v.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
+            v
+        };
+        for (a, b) in by_real(values).iter().zip(&by_real(reference)) {
+            assert!((a - b).norm() < 1e-8, "{a} vs {b}");
+        }
+        // Started from too few steps, it takes as many as the tolerance needs.
+        memo.steps = 3;
+        orbit_multipliers(&sys, &hb, &q, omega, solver, &mut memo).unwrap();
+        assert!(memo.steps >= first * 9 / 10, "{} vs {first}", memo.steps);
+    }
 }

@@ -247,6 +247,63 @@ where
     }
 }
 
+/// Integrates `x' = field(t, x)` from `t0` to `t1` in `steps` equal steps with
+/// `pair`, no step control, overwriting `x` with the state at `t1`; returns the
+/// largest of the steps' scaled error norms (`tol`'s), at most one when every
+/// step meets the tolerances. It stops at the first step whose norm exceeds
+/// one and returns that norm, `x` then holding the state where that step
+/// began. Step `j` spans `t0 + (t1 - t0) j / steps` to the next such time, so
+/// the stage times are the same whatever the state.
+///
+/// The caller checks the dimensions first ([`check_dimensions`]).
+pub(super) fn run_equal<M, F, P>(
+    tol: &Adaptive<M>,
+    field: &F,
+    t0: f64,
+    x: &mut [f64],
+    t1: f64,
+    steps: usize,
+    pair: &mut P,
+) -> Result<f64, IntegrateError>
+where
+    F: VectorField + ?Sized,
+    P: EmbeddedPair,
+{
+    if steps == 0 || steps > tol.max_steps {
+        return Err(IntegrateError::TooManySteps {
+            t: t0,
+            max_steps: tol.max_steps,
+        });
+    }
+    if !x.iter().all(|v| v.is_finite()) {
+        return Err(IntegrateError::NonFinite { t: t0 });
+    }
+    field.eval(t0, x, pair.start());
+    let mut worst = 0.0_f64;
+    for j in 0..steps {
+        let (t, h) = equal_step(t0, t1, steps, j);
+        let (err, _) = pair.attempt(tol, field, t, x, h);
+        if err.is_nan() {
+            return Err(IntegrateError::NonFinite { t });
+        }
+        worst = worst.max(err);
+        if err > 1.0 {
+            return Ok(err);
+        }
+        x.copy_from_slice(pair.end());
+        pair.advance();
+    }
+    Ok(worst)
+}
+
+/// The start and length of step `j` of `steps` equal steps from `t0` to `t1`
+/// ([`run_equal`]); the last ends on `t1` exactly.
+pub(super) fn equal_step(t0: f64, t1: f64, steps: usize, j: usize) -> (f64, f64) {
+    let at = |j: usize| t0 + (t1 - t0) * (j as f64 / steps as f64);
+    let t = at(j);
+    (t, if j + 1 == steps { t1 } else { at(j + 1) } - t)
+}
+
 /// Panics unless `x` and the pair's buffers have the field's dimension: a
 /// caller's mistake, checked before anything else.
 pub(super) fn check_dimensions<F: VectorField + ?Sized, P: EmbeddedPair>(

@@ -5,12 +5,15 @@
 //! combined as `err5^2 / sqrt(err5^2 + 0.01 err3^2)`, which keeps the estimate
 //! honest where the 5th-order one is accidentally small. FSAL: an accepted
 //! step costs twelve evaluations (the last, at the new state, is the next
-//! step's first), a rejected one eleven. No dense output.
+//! step's first), a rejected one eleven. No dense output. The same stages also
+//! run in equal steps with no control, each step's error norm measured
+//! ([`Dop853::integrate_equal`]).
 //!
-//! It integrates the monodromy matrix of a harmonic-balance orbit
-//! ([`crate::floquet::orbit_multipliers`]): on the traveling joint's branch, at
-//! the default rtol 3e-9 it takes about half the evaluations of
-//! [`super::Dopri5`] at rtol 1e-8 for the same accuracy (docs/floquet.md).
+//! It integrates the monodromy matrix of a harmonic-balance orbit (the default
+//! [`crate::periodic::FloquetMethod::Monodromy`], in equal steps): on the
+//! traveling joint's branch, at the default rtol 3e-9 it takes about half the
+//! evaluations of [`super::Dopri5`] at rtol 1e-8 for the same accuracy
+//! (docs/floquet.md).
 
 // The tableau's constants are Hairer's published digits, kept as printed.
 #![allow(clippy::excessive_precision)]
@@ -139,6 +142,12 @@ const E5: [f64; STAGES] = [
     -0.2235530786388629525884427845e-1,
 ];
 
+/// The time of the stage with node `c` of the step `(t, h)`; the new state's
+/// evaluation is at the last node, `c = 1`.
+fn stage_time(t: f64, h: f64, c: f64) -> f64 {
+    t + c * h
+}
+
 /// The Dormand–Prince 8(5,3) pair, the marker of [`Dop853`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct DormandPrince853;
@@ -168,6 +177,45 @@ impl Adaptive<DormandPrince853> {
         adaptive::check_dimensions(field, x, work);
         self.check(t0, t1)?;
         adaptive::run(self, field, t0, x, t1, work, |_, _, _, _, _| {})
+    }
+
+    /// Integrates from `t0` to `t1` in `steps` equal steps, without step
+    /// control, and returns the largest of the steps' scaled error norms (at
+    /// most one when every step meets `rtol` and `atol`). A step whose norm
+    /// exceeds one ends the integration there: the norm is returned and `x`
+    /// holds the state where that step began. `h_init` and `h_min` play no part;
+    /// more than `max_steps` steps, or none, is [`IntegrateError::TooManySteps`].
+    ///
+    /// This is for a field integrated many times over the same interval (the
+    /// monodromy matrix along a branch), where the step count that worked at
+    /// one point is the guess for the next, and the stage times repeat.
+    pub fn integrate_equal<F: VectorField + ?Sized>(
+        &self,
+        field: &F,
+        t0: f64,
+        x: &mut [f64],
+        t1: f64,
+        steps: usize,
+        work: &mut Dop853Work,
+    ) -> Result<f64, IntegrateError> {
+        adaptive::check_dimensions(field, x, work);
+        self.check(t0, t1)?;
+        adaptive::run_equal(self, field, t0, x, t1, steps, work)
+    }
+
+    /// The times at which [`Dop853::integrate_equal`] in `steps` steps from `t0`
+    /// to `t1` evaluates the field, in the order it does: `t0`, then each
+    /// step's stages 2 to 12 (the twelfth at the step's end, where the field at
+    /// the new state is evaluated too, listed once). A field can so prepare
+    /// what it needs at those times before the integration.
+    pub fn equal_step_times(t0: f64, t1: f64, steps: usize) -> Vec<f64> {
+        let mut times = Vec::with_capacity(1 + (STAGES - 1) * steps);
+        times.push(t0);
+        for j in 0..steps {
+            let (t, h) = adaptive::equal_step(t0, t1, steps, j);
+            times.extend(C[1..].iter().map(|c| stage_time(t, h, *c)));
+        }
+        times
     }
 }
 
@@ -217,7 +265,7 @@ impl Dop853Work {
             h,
             from.map(|j| (A[i][j], &done[j][..])),
         );
-        field.eval(t + C[i] * h, &self.scratch, &mut rest[0]);
+        field.eval(stage_time(t, h, C[i]), &self.scratch, &mut rest[0]);
     }
 
     /// The combined error norm of the step just computed; NaN if the new state
@@ -303,7 +351,7 @@ impl EmbeddedPair for Dop853Work {
             return (err, STAGES - 1);
         }
         let (_, last) = self.k.split_at_mut(STAGES);
-        field.eval(t + h, &self.x_new, &mut last[0]);
+        field.eval(stage_time(t, h, C[STAGES - 1]), &self.x_new, &mut last[0]);
         if !last[0].iter().all(|v| v.is_finite()) {
             return (f64::NAN, STAGES);
         }
@@ -521,6 +569,75 @@ mod tests {
         assert!(gap < 1e-9, "return gap {gap:e}");
     }
 
+    /// A field that records the times of its evaluations.
+    struct Recorded<'a, F> {
+        field: &'a F,
+        times: &'a std::cell::RefCell<Vec<f64>>,
+    }
+
+    impl<F: VectorField> VectorField for Recorded<'_, F> {
+        fn dim(&self) -> usize {
+            self.field.dim()
+        }
+
+        fn eval(&self, t: f64, x: &[f64], dx: &mut [f64]) {
+            self.times.borrow_mut().push(t);
+            self.field.eval(t, x, dx);
+        }
+    }
+
+    #[test]
+    fn equal_steps_meet_the_closed_form_and_measure_their_error() {
+        // The non-autonomous relaxation over three periods of its forcing: the
+        // result against the closed form, and the worst step's error norm,
+        // which falls as h^8 (2^8 = 256 for twice the steps).
+        let relax = Relaxation { k: 0.5 };
+        let (t0, t1) = (0.3, 0.3 + 3.0 * std::f64::consts::TAU);
+        let tol = Dop853 {
+            rtol: 1e-9,
+            atol: 1e-11,
+            ..Dop853::default()
+        };
+        let run = |steps: usize| {
+            let mut x = [2.0];
+            let worst = tol
+                .integrate_equal(&relax, t0, &mut x, t1, steps, &mut Dop853Work::new(1))
+                .unwrap();
+            (worst, (x[0] - relax.solution(2.0, t0, t1)).abs())
+        };
+        let ((coarse, _), (fine, error)) = (run(40), run(80));
+        assert!(fine <= 1.0 && error < 1e-8, "{fine:e}, error {error:e}");
+        let ratio = coarse / fine;
+        assert!((100.0..600.0).contains(&ratio), "{coarse:e} / {fine:e}");
+        // Too few steps: the first step over the tolerance ends the run with
+        // its norm.
+        let (rough, _) = run(4);
+        assert!(rough > 1.0, "{rough:e}");
+    }
+
+    #[test]
+    fn equal_steps_evaluate_at_the_listed_times() {
+        let relax = Relaxation { k: 0.5 };
+        let times = std::cell::RefCell::new(Vec::new());
+        let recorded = Recorded {
+            field: &relax,
+            times: &times,
+        };
+        let (t0, t1, steps) = (0.3, 2.9, 7);
+        let mut x = [2.0];
+        Dop853::default()
+            .integrate_equal(&recorded, t0, &mut x, t1, steps, &mut Dop853Work::new(1))
+            .unwrap();
+        // Each step's end is evaluated twice (its last stage and the new
+        // state); the list holds it once.
+        let mut seen = times.into_inner();
+        seen.dedup();
+        let listed = Dop853::equal_step_times(t0, t1, steps);
+        assert_eq!(listed.len(), 1 + 11 * steps);
+        assert_eq!(seen, listed);
+        assert_eq!(*listed.last().unwrap(), t1);
+    }
+
     #[test]
     fn invalid_settings_are_rejected() {
         let osc = DampedOscillator {
@@ -552,5 +669,11 @@ mod tests {
             budget.integrate(&osc, 0.0, &mut x, 100.0, &mut work),
             Err(IntegrateError::TooManySteps { .. })
         ));
+        for steps in [0, 4] {
+            assert!(matches!(
+                budget.integrate_equal(&osc, 0.0, &mut x, 1.0, steps, &mut work),
+                Err(IntegrateError::TooManySteps { .. })
+            ));
+        }
     }
 }

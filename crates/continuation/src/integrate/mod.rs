@@ -7,9 +7,11 @@
 //!   and stroboscopic maps) without constraining the steps. It integrates forced
 //!   motions and their Lyapunov tangent vectors ([`crate::forced`]).
 //! - [`Dop853`], Dormand–Prince 8(5,3) without dense output: the monodromy
-//!   matrix of a harmonic-balance orbit ([`crate::floquet::orbit_multipliers`]),
-//!   where its eighth order takes half of DOPRI5's evaluations for the same
-//!   accuracy.
+//!   matrix of a harmonic-balance orbit (the default
+//!   [`crate::periodic::FloquetMethod::Monodromy`]), where its eighth order
+//!   takes half of DOPRI5's evaluations for the same accuracy. It also runs in
+//!   equal steps without step control, reporting the worst step's error
+//!   norm ([`Dop853::integrate_equal`]), which the monodromy uses.
 //!
 //! [`GaussLegendre`], fixed-step collocation of order 6 with the step count
 //! chosen by step doubling, integrates the same monodromy matrix: the

@@ -21,7 +21,9 @@ use crate::integrate::{Dop853, GaussLegendre};
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum FloquetMethod {
     /// Eigenvalues of the monodromy matrix from the variational equations along
-    /// the HB orbit, integrated by this solver.
+    /// the HB orbit, integrated with this solver's tolerances in equal steps,
+    /// as many as every step's error estimate needs, the count carried from
+    /// point to point (its `h_init` and `h_min` play no part).
     Monodromy(Dop853),
     /// The same monodromy matrix by fixed-step Gauss–Legendre collocation, the
     /// step count chosen by step doubling and carried from point to point.
@@ -55,8 +57,9 @@ impl FloquetMethod {
 }
 
 impl Default for FloquetMethod {
-    /// Monodromy by DOP853 at `rtol = 3e-9`: on the traveling joint's branch the
-    /// multipliers are within 5.7e-8 of a tight integration at every point (the
+    /// Monodromy by DOP853 in equal steps, each within `rtol = 3e-9`: on the
+    /// traveling joint's branch the multipliers are within 2.2e-8 of a tight
+    /// integration at every point (the
     /// near-double pair at a fold being the worst), far below the HB error of the
     /// accuracy norm anywhere but next to a Hopf point (docs/floquet.md).
     fn default() -> Self {
@@ -181,7 +184,8 @@ pub(crate) fn evaluate<F: SystemFamily + ?Sized>(
     let q = &p.x[..m];
     let values = match method {
         FloquetMethod::Monodromy(integrator) => {
-            orbit_multipliers(&sys, problem.hb(), q, omega, integrator)?
+            let (hb, memo) = problem.hb_and_floquet();
+            orbit_multipliers(&sys, hb, q, omega, integrator, memo)?
         }
         FloquetMethod::Collocation(integrator) => {
             let (hb, memo) = problem.hb_and_floquet();
