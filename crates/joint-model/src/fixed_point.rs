@@ -64,8 +64,12 @@ fn jacobian(p: &NormalizedParams, w: [f64; 2]) -> [[f64; 2]; 2] {
     ]
 }
 
+/// The Euclidean norm, without `hypot`'s guard against overflow, which the
+/// scaled residuals and displacements here (far from 1e+-150) do not need: a
+/// cycle branch solves the fixed point at every residual, and `hypot` was the
+/// costliest part of that.
 fn norm(r: [f64; 2]) -> f64 {
-    r[0].hypot(r[1])
+    (r[0] * r[0] + r[1] * r[1]).sqrt()
 }
 
 /// Damped Newton on (33) in `w` from `w0`; returns the solution and the iterations.
@@ -97,7 +101,7 @@ fn newton(p: &NormalizedParams, mut w: [f64; 2]) -> Result<([f64; 2], usize), Fi
         if !dw.iter().all(|d| d.is_finite()) {
             break;
         }
-        let small = dw[0].hypot(dw[1]) <= 1e-15 * norm(w).max(1e-300);
+        let small = norm(dw) <= 1e-15 * norm(w).max(1e-300);
         if small {
             return Ok((w, it + 1));
         }

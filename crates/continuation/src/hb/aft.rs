@@ -11,14 +11,18 @@ pub struct Grid {
     pub samples: usize,
     /// Coefficients per degree of freedom, `2n + 1`.
     pub block: usize,
+    /// Harmonics `0..=2n` of the wide projection, `4n + 1` coefficients.
+    pub wide: usize,
     /// `E[j * block + h]`: basis function `h` (1, cos t, sin t, cos 2t, ...) at phase j.
     pub synthesis: Vec<f64>,
-    /// `P[h * samples + j]`: the quadrature weight projecting sample j on basis h.
+    /// `P[j * wide + h]`: the quadrature weight projecting sample j on basis
+    /// function `h` of the harmonics `0..=2n`, a sample's weights contiguous (a
+    /// projection runs over the samples, adding each to every coefficient).
+    /// The first `block` of a sample's weights project onto the retained
+    /// harmonics; all `wide` are exact for the Jacobian samples `dN/du`, whose
+    /// harmonics, with those up to `2n` they are multiplied by, stay below the
+    /// aliasing limit.
     pub projection: Vec<f64>,
-    /// Projection onto the harmonics `0..=2n` (`(4n + 1) x samples`, same layout as
-    /// `projection`): exact for the Jacobian samples `dN/du`, whose harmonics, with
-    /// those up to `2n` they are multiplied by, stay below the aliasing limit.
-    pub wide_projection: Vec<f64>,
 }
 
 impl Grid {
@@ -28,33 +32,44 @@ impl Grid {
     pub fn new(harmonics: usize, degree: usize) -> Self {
         let samples = (degree.max(1) + 1) * harmonics + 1;
         let block = 2 * harmonics + 1;
-        let mut synthesis = vec![0.0; samples * block];
-        let mut projection = vec![0.0; block * samples];
         let wide = 4 * harmonics + 1;
-        let mut wide_projection = vec![0.0; wide * samples];
+        let mut synthesis = vec![0.0; samples * block];
+        let mut projection = vec![0.0; samples * wide];
         let inv = 1.0 / samples as f64;
         for j in 0..samples {
             let tau = 2.0 * PI * j as f64 * inv;
             synthesis[j * block] = 1.0;
-            projection[j] = inv;
-            wide_projection[j] = inv;
+            let weights = &mut projection[j * wide..(j + 1) * wide];
+            weights[0] = inv;
             for k in 1..=2 * harmonics {
                 let (s, c) = (k as f64 * tau).sin_cos();
-                wide_projection[(2 * k - 1) * samples + j] = 2.0 * c * inv;
-                wide_projection[2 * k * samples + j] = 2.0 * s * inv;
+                weights[2 * k - 1] = 2.0 * c * inv;
+                weights[2 * k] = 2.0 * s * inv;
                 if k <= harmonics {
                     synthesis[j * block + 2 * k - 1] = c;
                     synthesis[j * block + 2 * k] = s;
                 }
             }
         }
-        projection.copy_from_slice(&wide_projection[..block * samples]);
         Self {
             samples,
             block,
+            wide,
             synthesis,
             projection,
-            wide_projection,
+        }
+    }
+
+    /// `out[h] = sum_j P[h][j] values(j)` for the first `out.len()` basis
+    /// functions, the samples added in order (from `-0.0`, as `Iterator::sum`).
+    pub fn project(&self, values: impl Fn(usize) -> f64, out: &mut [f64]) {
+        out.fill(-0.0);
+        for j in 0..self.samples {
+            let v = values(j);
+            let weights = &self.projection[j * self.wide..j * self.wide + out.len()];
+            for (o, &w) in out.iter_mut().zip(weights) {
+                *o += w * v;
+            }
         }
     }
 }

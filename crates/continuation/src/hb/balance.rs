@@ -6,7 +6,7 @@ use faer::MatMut;
 
 use super::aft::Grid;
 use super::layout::{Layout, Part};
-use super::phases::{displacement, harmonics, PhaseTable};
+use super::phases::{self, displacement, harmonics, with_derivatives, PhaseTable};
 use crate::polynomial::{PolynomialSystem, MAX_DOFS};
 
 /// Harmonic balance of a [`PolynomialSystem`] with `n` harmonics, scaled.
@@ -163,10 +163,7 @@ impl HarmonicBalance {
         for i in 0..n {
             for l in 0..n {
                 let samples = &self.df[(i * n + l) * s..(i * n + l + 1) * s];
-                for (m, out) in self.wide.iter_mut().enumerate() {
-                    let p = &self.grid.wide_projection[m * s..(m + 1) * s];
-                    *out = p.iter().zip(samples).map(|(a, b)| a * b).sum();
-                }
+                self.grid.project(|j| samples[j], &mut self.wide);
                 let g = &self.wide;
                 let re = |m: isize| -> f64 {
                     match m.unsigned_abs() {
@@ -204,12 +201,12 @@ impl HarmonicBalance {
 
     /// The linear terms, the projected nonlinear force and the loads, into `r`.
     fn linear_and_projected(&self, sys: &PolynomialSystem, q: &[f64], omega: f64, r: &mut [f64]) {
-        let (n, b, s) = (self.layout.dofs, self.grid.block, self.grid.samples);
+        let (n, b) = (self.layout.dofs, self.grid.block);
         for i in 0..n {
             let row = &mut r[i * b..(i + 1) * b];
-            for (h, out) in row.iter_mut().enumerate() {
-                let p = &self.grid.projection[h * s..(h + 1) * s];
-                *out = (0..s).map(|j| p[j] * self.f[j * n + i]).sum::<f64>() / self.scale;
+            self.grid.project(|j| self.f[j * n + i], row);
+            for out in row.iter_mut() {
+                *out /= self.scale;
             }
             row[0] -= sys.load()[i] / self.scale;
             let nu = self.forcing_harmonic;
@@ -253,13 +250,14 @@ impl HarmonicBalance {
 
     /// Radius `R_i = (max u_i - min u_i) / 2` and bias `B_i = (max + min) / 2` of each
     /// coordinate (54), physical units: the extremes of `resolution` samples of one
-    /// period, each refined to rounding on the derivative between its neighbouring
-    /// samples (the samples alone are off by up to `1 - cos(pi / resolution)` of
-    /// the radius, 7.5e-5 for 256 samples).
+    /// period, each refined to rounding where the derivative vanishes between its
+    /// neighbouring samples (the samples alone are off by up to
+    /// `1 - cos(pi / resolution)` of the radius, 7.5e-5 for 256 samples).
     pub fn radii_and_biases(&self, q: &[f64], resolution: usize) -> (Vec<f64>, Vec<f64>) {
-        let (n, b, nh) = (self.layout.dofs, self.grid.block, self.layout.harmonics);
+        let (n, b) = (self.layout.dofs, self.grid.block);
         let step = PhaseTable::step(resolution);
         let local;
+        let nh = self.layout.harmonics;
         let table = match self.phases.get_or_init(|| PhaseTable::new(resolution, nh)) {
             kept if kept.resolution() == resolution => kept,
             _ => {
@@ -267,82 +265,78 @@ impl HarmonicBalance {
                 &local
             }
         };
-        let (mut lo, mut hi) = (
-            vec![(f64::INFINITY, 0.0); n],
-            vec![(f64::NEG_INFINITY, 0.0); n],
-        );
-        for j in 0..resolution {
-            // Phase only matters, so sample with unit frequency over 2 pi.
-            let phase = step * j as f64;
-            for i in 0..n {
-                let u = self.scale * displacement(&q[i * b..(i + 1) * b], table.at(j));
-                if u < lo[i].0 {
-                    lo[i] = (u, phase);
+        // Phase only matters, so the samples are over 2 pi (unit frequency).
+        let samples = table.samples(q, self.scale);
+        let (mut radii, mut biases) = (Vec::with_capacity(n), Vec::with_capacity(n));
+        for (i, block) in q.chunks_exact(b).enumerate() {
+            let column = samples.col(i);
+            let (mut lo, mut hi) = ((f64::INFINITY, 0), (f64::NEG_INFINITY, 0));
+            for (j, &u) in column.iter().enumerate() {
+                if u < lo.0 {
+                    lo = (u, j);
                 }
-                if u > hi[i].0 {
-                    hi[i] = (u, phase);
+                if u > hi.0 {
+                    hi = (u, j);
                 }
             }
+            let refined = |(u, j): (f64, usize), pick: fn(f64, f64) -> f64| {
+                let phase = step * j as f64;
+                pick(u, self.scale * extremum(block, nh, phase, step))
+            };
+            let (low, high) = (refined(lo, f64::min), refined(hi, f64::max));
+            radii.push(0.5 * (high - low));
+            biases.push(0.5 * (high + low));
         }
-        let mut x = vec![0.0; 2 * n];
-        for i in 0..n {
-            lo[i].0 = lo[i].0.min(self.extremum(q, i, lo[i].1, step, &mut x));
-            hi[i].0 = hi[i].0.max(self.extremum(q, i, hi[i].1, step, &mut x));
-        }
-        let radii = (0..n).map(|i| 0.5 * (hi[i].0 - lo[i].0)).collect();
-        let biases = (0..n).map(|i| 0.5 * (hi[i].0 + lo[i].0)).collect();
         (radii, biases)
-    }
-
-    /// Coordinate `i` where its derivative vanishes in `[phase - step, phase + step]`
-    /// (Illinois regula falsi; at `phase` if the derivative keeps its sign there).
-    fn extremum(&self, q: &[f64], i: usize, phase: f64, step: f64, x: &mut [f64]) -> f64 {
-        let n = self.layout.dofs;
-        let mut slope = |p: f64| {
-            self.state_at(q, 1.0, p, x);
-            x[n + i]
-        };
-        let (mut a, mut b) = (phase - step, phase + step);
-        let (mut fa, mut fb) = (slope(a), slope(b));
-        if fa * fb < 0.0 {
-            let mut side = 0i8;
-            for _ in 0..100 {
-                let secant = b - fb * (b - a) / (fb - fa);
-                let inside = secant > a.min(b) && secant < a.max(b);
-                let c = if inside { secant } else { 0.5 * (a + b) };
-                let fc = slope(c);
-                if fc == 0.0 {
-                    (a, b) = (c, c);
-                    break;
-                }
-                if (fc > 0.0) == (fa > 0.0) {
-                    (a, fa) = (c, fc);
-                    if side == -1 {
-                        fb *= 0.5;
-                    }
-                    side = -1;
-                } else {
-                    (b, fb) = (c, fc);
-                    if side == 1 {
-                        fa *= 0.5;
-                    }
-                    side = 1;
-                }
-                if (b - a).abs() < 1e-13 {
-                    break;
-                }
-            }
-        } else {
-            (a, b) = (phase, phase);
-        }
-        self.state_at(q, 1.0, 0.5 * (a + b), x);
-        x[i]
     }
 
     /// The scaled coefficient index of `(dof, harmonic, part)`.
     pub fn index(&self, dof: usize, harmonic: usize, part: Part) -> usize {
         self.layout.index(dof, harmonic, part)
     }
+}
+
+/// The series of `block` (`harmonics` harmonics) where its derivative vanishes in
+/// `[phase - step, phase + step]`: Newton on the derivative, kept inside the
+/// bracket where the derivative changes sign (a bisection where a Newton step
+/// would leave it), until the step is below 1e-10 (the series is flat there,
+/// so its value is then exact to rounding). At `phase` where the derivative
+/// keeps its sign over the bracket.
+fn extremum(block: &[f64], harmonics: usize, phase: f64, step: f64) -> f64 {
+    let at = |p: f64| {
+        let (s1, c1) = p.sin_cos();
+        with_derivatives(block, phases::harmonics(s1, c1, harmonics))
+    };
+    let (mut a, mut b) = (phase - step, phase + step);
+    let (fa, fb) = (at(a)[1], at(b)[1]);
+    if fa * fb >= 0.0 {
+        return at(phase)[0];
+    }
+    // Orient the bracket so that the derivative is negative at `a`.
+    if fa > 0.0 {
+        (a, b) = (b, a);
+    }
+    let mut p = phase;
+    for _ in 0..100 {
+        let [_, slope, curvature] = at(p);
+        if slope < 0.0 {
+            a = p;
+        } else {
+            b = p;
+        }
+        let newton = p - slope / curvature;
+        let next = if newton > a.min(b) && newton < a.max(b) {
+            newton
+        } else {
+            0.5 * (a + b)
+        };
+        let done = (next - p).abs() < 1e-10;
+        p = next;
+        if done {
+            break;
+        }
+    }
+    at(p)[0]
 }
 
 #[cfg(test)]
