@@ -89,6 +89,16 @@ pub trait Problem {
         jx: MatMut<'_, f64>,
         jl: &mut [f64],
     ) -> Result<(), ProblemError>;
+
+    /// Whether the tangent at a corrected point may come from the corrector's
+    /// last factorization, at the iterate before the last correction (which is
+    /// below the tolerance), instead of a linearization at the point: the
+    /// Jacobians differ by the order of that correction, and so do the
+    /// tangents. A problem whose linearization is costly opts in; the default
+    /// linearizes at the point.
+    fn tangent_from_last_iterate(&self) -> bool {
+        false
+    }
 }
 
 /// The relative step of [`parameter_derivative`]: `h = PARAMETER_STEP (1 + |lambda|)`.
@@ -354,7 +364,11 @@ impl<P: Problem> Tracker<P> {
             .map(|(yi, ti)| yi + h * ti)
             .collect();
         let iterations = self.correct(&mut y, &t)?;
-        let tangent = self.tangent(&y, &t)?;
+        let tangent = if self.problem.tangent_from_last_iterate() {
+            self.solve_tangent()
+        } else {
+            self.tangent(&y, &t)?
+        };
         Ok(Point {
             x: y[..n].to_vec(),
             lambda: y[n],
@@ -415,12 +429,17 @@ impl<P: Problem> Tracker<P> {
 
     /// The unit tangent at `y`, oriented so that its product with `t` is positive.
     fn tangent(&mut self, y: &[f64], t: &[f64]) -> Result<Vec<f64>, StepFailure> {
-        let n = self.r.len();
         self.factor_bordered(y, t)?;
+        Ok(self.solve_tangent())
+    }
+
+    /// The unit tangent from the factored bordered matrix.
+    fn solve_tangent(&mut self) -> Vec<f64> {
+        let n = self.r.len();
         self.rhs.fill(0.0);
         self.rhs[n] = 1.0;
         self.lu.solve_in_place(&mut self.rhs);
-        Ok(unit(&self.rhs))
+        unit(&self.rhs)
     }
 }
 

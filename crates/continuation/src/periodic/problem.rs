@@ -179,6 +179,14 @@ impl<F: SystemFamily + ?Sized> Problem for PeriodicProblem<'_, F> {
         Ok(())
     }
 
+    /// A linearization is a quarter of a cycle point's corrector (two rebuilt
+    /// systems for the parameter column, the HB Jacobian, the LU). On the
+    /// joint's branch the tangent from the last iterate leaves the verdicts
+    /// and the located folds as they were (to 1e-14).
+    fn tangent_from_last_iterate(&self) -> bool {
+        true
+    }
+
     fn linearize(
         &mut self,
         x: &[f64],
