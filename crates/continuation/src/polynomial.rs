@@ -69,6 +69,71 @@ impl Powers {
     }
 }
 
+/// `u_j^p` of every coordinate and power at a batch of points, each power's
+/// values at all the points contiguous: a monomial is then one pass over the
+/// points ([`PolynomialSystem::add_nonlinear_forces`]), the same products as
+/// [`Powers`] gives at each point.
+#[derive(Debug, Clone, Default)]
+pub struct PowerTable {
+    points: usize,
+    /// `u_d^p` of point `j` at `(d * (MAX_POWER + 1) + p) * points + j`.
+    values: Vec<f64>,
+    /// A monomial's values at the points, before they are added.
+    scratch: Vec<f64>,
+}
+
+impl PowerTable {
+    /// The powers at `points` points of `dofs` coordinates, coordinate `d` of
+    /// point `j` at `coordinates[d * points + j]`.
+    pub fn fill(&mut self, coordinates: &[f64], dofs: usize, points: usize) {
+        let rows = MAX_POWER + 1;
+        self.points = points;
+        self.values.resize(dofs * rows * points, 0.0);
+        self.scratch.resize(points, 0.0);
+        for (d, u) in coordinates.chunks_exact(points).take(dofs).enumerate() {
+            let table = &mut self.values[d * rows * points..(d + 1) * rows * points];
+            let (first, higher) = table.split_at_mut(points);
+            first.fill(1.0);
+            let mut previous: &[f64] = first;
+            for row in higher.chunks_exact_mut(points) {
+                for ((v, &below), &x) in row.iter_mut().zip(previous).zip(u) {
+                    *v = below * x;
+                }
+                previous = row;
+            }
+        }
+    }
+
+    /// The values of `u_d^p` at the points.
+    fn row(&self, d: usize, p: u8) -> &[f64] {
+        let start = (d * (MAX_POWER + 1) + usize::from(p)) * self.points;
+        &self.values[start..start + self.points]
+    }
+
+    /// Adds every term of `terms` at every point to `out`, the values of slot
+    /// `k` at `out[k * points..]`: per point the products and sums of
+    /// [`Term::value`] in the same order.
+    fn add(&mut self, terms: &[Term], dofs: usize, out: &mut [f64]) {
+        let s = self.points;
+        let mut scratch = std::mem::take(&mut self.scratch);
+        for t in terms {
+            scratch.fill(t.coefficient);
+            for (d, &p) in t.powers.iter().enumerate().take(dofs) {
+                // A zeroth power multiplies by exactly one.
+                if p > 0 {
+                    for (v, &x) in scratch.iter_mut().zip(self.row(d, p)) {
+                        *v *= x;
+                    }
+                }
+            }
+            for (o, &v) in out[t.slot * s..(t.slot + 1) * s].iter_mut().zip(&scratch) {
+                *o += v;
+            }
+        }
+        self.scratch = scratch;
+    }
+}
+
 /// A monomial in evaluation form: where it adds, its coefficient, inline powers.
 #[derive(Debug, Clone, PartialEq)]
 struct Term {
@@ -421,6 +486,19 @@ impl PolynomialSystem {
         }
     }
 
+    /// [`PolynomialSystem::add_nonlinear_force`] at every point of `powers`:
+    /// `N_i` of point `j` added to `out[i * points + j]`, the same number as at
+    /// the point alone.
+    pub fn add_nonlinear_forces(&self, powers: &mut PowerTable, out: &mut [f64]) {
+        powers.add(&self.force_terms, self.dofs(), out);
+    }
+
+    /// [`PolynomialSystem::add_nonlinear_jacobian`] at every point of
+    /// `powers`: `dN_i/du_l` of point `j` added to `out[(i * N + l) * points + j]`.
+    pub fn add_nonlinear_jacobians(&self, powers: &mut PowerTable, out: &mut [f64]) {
+        powers.add(&self.jacobian_terms, self.dofs(), out);
+    }
+
     /// The static residual `K u + N(u) - f0`, whose zeros are the equilibria.
     pub fn static_residual(&self, u: &[f64], out: &mut [f64]) {
         let n = self.dofs();
@@ -621,6 +699,54 @@ mod tests {
             1.2,
         )
         .unwrap()
+    }
+
+    /// The batch evaluation gives each point's force and Jacobian as the
+    /// evaluation at the point alone does, bit for bit, for a system with terms
+    /// of degree 1 to 5 in three coordinates (zeroth powers among them).
+    #[test]
+    fn the_batch_gives_each_point_alone_bit_for_bit() {
+        let term = |equation, coefficient, powers: [u8; 3]| Monomial {
+            equation,
+            coefficient,
+            powers: powers.to_vec(),
+        };
+        let eye = || Mat::from_fn(3, 3, |i, j| if i == j { 1.0 } else { 0.0 });
+        let sys = PolynomialSystem::new(
+            eye(),
+            eye(),
+            eye(),
+            vec![
+                term(0, 0.7, [2, 0, 1]),
+                term(0, -1.3, [0, 5, 0]),
+                term(1, 0.4, [1, 1, 1]),
+                term(2, 2.1, [0, 0, 3]),
+                term(2, -0.2, [1, 0, 0]),
+            ],
+            vec![0.0; 3],
+            vec![0.0; 3],
+            0.0,
+        )
+        .unwrap();
+        let points = 7;
+        let u: Vec<f64> = (0..3 * points).map(|k| (k as f64 * 0.61).sin()).collect();
+        let mut powers = PowerTable::default();
+        powers.fill(&u, 3, points);
+        let (mut forces, mut jacobians) = (vec![0.0; 3 * points], vec![0.0; 9 * points]);
+        sys.add_nonlinear_forces(&mut powers, &mut forces);
+        sys.add_nonlinear_jacobians(&mut powers, &mut jacobians);
+        for j in 0..points {
+            let at: Vec<f64> = (0..3).map(|d| u[d * points + j]).collect();
+            let (mut f, mut jac) = ([0.0; 3], [0.0; 9]);
+            sys.add_nonlinear_force(&at, &mut f);
+            sys.add_nonlinear_jacobian(&at, &mut jac);
+            for (i, v) in f.iter().enumerate() {
+                assert_eq!(v.to_bits(), forces[i * points + j].to_bits(), "{j} {i}");
+            }
+            for (k, v) in jac.iter().enumerate() {
+                assert_eq!(v.to_bits(), jacobians[k * points + j].to_bits(), "{j} {k}");
+            }
+        }
     }
 
     /// Damping and forcing set in place are the system built anew with those

@@ -22,10 +22,9 @@ use std::f64::consts::PI;
 use faer::{c64, Mat, MatRef};
 
 use super::memo::FloquetMemo;
-use super::stages::{InPhase, StageTable};
 use crate::arclength::ProblemError;
 use crate::hb::HarmonicBalance;
-use crate::integrate::{Dop853, Dop853Work, GaussLegendre, IntegrateError, LinearSecondOrder};
+use crate::integrate::{Dop853, GaussLegendre, IntegrateError, LinearSecondOrder};
 use crate::polynomial::PolynomialSystem;
 
 /// The variational field along an HB orbit; the state is `Phi` (`2N x 2N`,
@@ -148,16 +147,11 @@ pub fn collocated_multipliers(
     matrix.eigenvalues().map_err(|_| ProblemError::Eigen)
 }
 
-/// The step count of the first equal-step monodromy of a branch: the joint's
-/// cycles need 20 to 50 DOP853 steps at the default tolerances.
-const FIRST_STEPS: usize = 24;
-
 /// The Floquet multipliers of the HB solution `q` (scaled coefficients of `hb`)
 /// with fundamental frequency `omega`, over its period, by DOP853 (`solver`'s
-/// tolerances) in equal steps of the phase ([`InPhase`]): as many as every
-/// step's error estimate needs to meet the tolerances. The step count starts
-/// from `memo`'s (the last point's; [`FIRST_STEPS`] at a branch's first), and
-/// its table of stage harmonics is kept there while the count holds.
+/// tolerances) in equal steps of the phase: as many as every step's error
+/// estimate needs to meet the tolerances (`stages::EqualSteps::monodromy`), the count
+/// and the table of stage harmonics carried in `memo` from point to point.
 ///
 /// Equal steps rather than the adaptive control: the count carries over from
 /// point to point along a branch, and with it the stage phases and the table.
@@ -174,54 +168,17 @@ pub(crate) fn orbit_multipliers(
 ) -> Result<Vec<c64>, ProblemError> {
     let along = AlongOrbit::new(sys, hb, q, omega)?;
     let n = 2 * sys.dofs();
-    let harmonics = along.series().nrows() / 2;
-    let mut phi = vec![0.0; n * n];
-    let mut work = Dop853Work::new(n * n);
-    let mut count = if memo.steps == 0 {
-        FIRST_STEPS
-    } else {
-        memo.steps
-    };
-    let worst = loop {
-        let table = match memo.stages.take() {
-            Some(t) if t.steps() == count && t.fits(harmonics) => t,
-            _ => StageTable::new(count, harmonics),
-        };
-        let field = InPhase::new(sys.dofs(), along.series(), &along.minv_c, omega, &table);
-        for (k, v) in phi.iter_mut().enumerate() {
-            *v = if k / n == k % n { 1.0 } else { 0.0 };
-        }
-        let worst = solver.integrate_equal(&field, 0.0, &mut phi, 2.0 * PI, count, &mut work);
-        memo.stages = Some(table);
-        let worst = worst?;
-        if worst <= 1.0 {
-            break worst;
-        }
-        // The error norm scales as h^8: aim at half the tolerance.
-        let growth = (2.0 * worst).powf(0.125).clamp(1.1, 4.0);
-        count = ((count as f64 * growth).ceil() as usize).min(solver.max_steps.max(count + 1));
-    };
-    memo.steps = next_count(count, worst);
+    let phi = memo
+        .equal
+        .monodromy(along.series(), &along.minv_c, omega, solver)?;
     let matrix = Mat::from_fn(n, n, |i, j| phi[i * n + j]);
     matrix.eigenvalues().map_err(|_| ProblemError::Eigen)
-}
-
-/// The step count for the next point after `count` steps met the tolerance
-/// with worst error norm `worst`: a tenth fewer where that would still be
-/// within half of it (the norm scales as h^8, so by 0.9^-8 = 2.3).
-fn next_count(count: usize, worst: f64) -> usize {
-    if worst < 0.5 * 0.9_f64.powi(8) {
-        ((count as f64 * 0.9).floor() as usize).max(2)
-    } else {
-        count
-    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::polynomial::Monomial;
-    use crate::vector_field::VectorField;
 
     /// A 2-DOF system with a non-diagonal mass and cubic terms coupling both
     /// coordinates, and an orbit of three harmonics.
@@ -253,42 +210,7 @@ mod tests {
     }
 
     #[test]
-    fn the_stage_table_gives_the_series_at_every_stage_phase() {
-        // Phi = [I 0; 0 0] isolates dV/dtau = -M^-1 K_t(tau) / w: at each
-        // listed phase, in the integration's order, against the series summed
-        // there.
-        let (sys, hb, q) = orbit();
-        let omega = 1.3;
-        let along = AlongOrbit::new(&sys, &hb, &q, omega).unwrap();
-        let table = StageTable::new(5, along.series().nrows() / 2);
-        let field = InPhase::new(2, along.series(), &along.minv_c, omega, &table);
-        let mut phi = vec![0.0; 16];
-        phi[0] = 1.0;
-        phi[5] = 1.0;
-        let (mut dphi, mut expected) = (vec![0.0; 16], vec![0.0; 4]);
-        let phases = Dop853::equal_step_times(0.0, 2.0 * PI, 5);
-        for &tau in &phases {
-            field.eval(tau, &phi, &mut dphi);
-            along.stiffness(tau / omega, &mut expected);
-            for i in 0..2 {
-                for j in 0..2 {
-                    let got = -dphi[(2 + i) * 4 + j] * omega;
-                    let want = expected[i * 2 + j];
-                    assert!((got - want).abs() < 1e-12, "{tau}: {got} vs {want}");
-                }
-            }
-            assert!(dphi[..8].iter().all(|&v| v == 0.0));
-        }
-        // The step's end again (the new state's evaluation) is still found; a
-        // phase off the table gives no number.
-        field.eval(*phases.last().unwrap(), &phi, &mut dphi);
-        assert!(dphi.iter().all(|v| v.is_finite()));
-        field.eval(0.5, &phi, &mut dphi);
-        assert!(dphi.iter().all(|v| v.is_nan()));
-    }
-
-    #[test]
-    fn equal_steps_give_the_adaptive_monodromy_and_carry_their_count() {
+    fn equal_steps_give_the_collocated_monodromy_and_carry_their_count() {
         // Independent: Gauss–Legendre collocation of the same variational
         // equation (implicit, its step count chosen by step doubling), tight.
         let (sys, hb, q) = orbit();
@@ -300,8 +222,8 @@ mod tests {
         };
         let mut memo = FloquetMemo::default();
         let values = orbit_multipliers(&sys, &hb, &q, omega, solver, &mut memo).unwrap();
-        let first = memo.steps;
-        assert!(first > 0 && memo.stages.as_ref().map(StageTable::steps) == Some(first));
+        let first = memo.equal.steps();
+        assert!(first > 0);
         let tight = GaussLegendre {
             tolerance: 1e-13,
             ..GaussLegendre::default()
@@ -315,8 +237,9 @@ mod tests {
             assert!((a - b).norm() < 1e-8, "{a} vs {b}");
         }
         // Started from too few steps, it takes as many as the tolerance needs.
-        memo.steps = 3;
+        memo.equal.start_from(3);
         orbit_multipliers(&sys, &hb, &q, omega, solver, &mut memo).unwrap();
-        assert!(memo.steps >= first * 9 / 10, "{} vs {first}", memo.steps);
+        let again = memo.equal.steps();
+        assert!(again >= first * 9 / 10, "{again} vs {first}");
     }
 }

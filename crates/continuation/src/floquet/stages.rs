@@ -13,13 +13,13 @@ use std::f64::consts::PI;
 use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, MatRef, Par};
 
-use crate::integrate::Dop853;
+use crate::integrate::{Dop853, Dop853Work, IntegrateError};
 use crate::vector_field::VectorField;
 
 /// The stage phases of `steps` equal DOP853 steps over `[0, 2 pi]` and the
 /// harmonics there.
 #[derive(Debug, Clone)]
-pub(crate) struct StageTable {
+struct StageTable {
     steps: usize,
     /// The phases in the order the integration evaluates the field at them.
     phases: Vec<f64>,
@@ -30,7 +30,7 @@ pub(crate) struct StageTable {
 
 impl StageTable {
     /// The table for `steps` steps and series of `harmonics` harmonics.
-    pub(crate) fn new(steps: usize, harmonics: usize) -> Self {
+    fn new(steps: usize, harmonics: usize) -> Self {
         let phases = Dop853::equal_step_times(0.0, 2.0 * PI, steps);
         let mut table = Mat::zeros(2 * harmonics + 1, phases.len());
         for (s, &tau) in phases.iter().enumerate() {
@@ -50,14 +50,124 @@ impl StageTable {
         }
     }
 
-    /// The step count it is for.
+    /// Whether it tabulates series of `harmonics` harmonics.
+    fn fits(&self, harmonics: usize) -> bool {
+        self.harmonics.nrows() == 2 * harmonics + 1
+    }
+}
+
+/// The step count of the first equal-step monodromy of a branch: the joint's
+/// cycles need 20 to 50 DOP853 steps at the default tolerances.
+const FIRST_STEPS: usize = 24;
+
+/// What the equal-step monodromy keeps from one point of a branch to the
+/// next: the step count to start from, the table for the count last used,
+/// and the buffers, so that a point allocates nothing of its own.
+#[derive(Debug, Clone)]
+pub(crate) struct EqualSteps {
+    /// The count to start from (0: [`FIRST_STEPS`]).
+    steps: usize,
+    table: Option<StageTable>,
+    stiffness: Mat<f64>,
+    damping: Vec<f64>,
+    work: Option<Dop853Work>,
+    phi: Vec<f64>,
+}
+
+impl Default for EqualSteps {
+    fn default() -> Self {
+        Self {
+            steps: 0,
+            table: None,
+            stiffness: Mat::new(),
+            damping: Vec::new(),
+            work: None,
+            phi: Vec::new(),
+        }
+    }
+}
+
+impl EqualSteps {
+    /// The monodromy matrix (row-major, `2N x 2N`) of the orbit whose `M^-1 K_t`
+    /// has the series `series` (rows: the basis `1, cos, sin, ...`; columns:
+    /// the entries, row-major), with `M^-1 C` (`minv_c`) and frequency `omega`:
+    /// DOP853 with `solver`'s tolerances in as many equal steps of the phase as
+    /// every step's error estimate needs to meet them.
+    ///
+    /// The count starts from the last point's; where a step is over, the
+    /// integration starts again with the count times `(2 err)^(1/8)` (at least
+    /// a tenth more, at most four times): the error norm scales as `h^8`, so
+    /// that aims at half the tolerance. The next point starts from a tenth
+    /// fewer where that would still be within half of it.
+    pub(crate) fn monodromy(
+        &mut self,
+        series: MatRef<'_, f64>,
+        minv_c: &[f64],
+        omega: f64,
+        solver: Dop853,
+    ) -> Result<&[f64], IntegrateError> {
+        let n = 2 * minv_c.len().isqrt();
+        let dim = n * n;
+        let harmonics = series.nrows() / 2;
+        let mut work = match self.work.take() {
+            Some(w) if w.dim() == dim => w,
+            _ => Dop853Work::new(dim),
+        };
+        self.phi.resize(dim, 0.0);
+        let mut count = if self.steps == 0 {
+            FIRST_STEPS
+        } else {
+            self.steps
+        };
+        let worst = loop {
+            let table = match self.table.take() {
+                Some(t) if t.steps == count && t.fits(harmonics) => t,
+                _ => StageTable::new(count, harmonics),
+            };
+            let field = InPhase::new(
+                (series, minv_c, omega),
+                &table,
+                &mut self.stiffness,
+                &mut self.damping,
+            );
+            for (k, v) in self.phi.iter_mut().enumerate() {
+                *v = if k % (n + 1) == 0 { 1.0 } else { 0.0 };
+            }
+            let worst =
+                solver.integrate_equal(&field, 0.0, &mut self.phi, 2.0 * PI, count, &mut work);
+            self.table = Some(table);
+            match worst {
+                Ok(worst) if worst <= 1.0 => break worst,
+                Ok(worst) => {
+                    let growth = (2.0 * worst).powf(0.125).clamp(1.1, 4.0);
+                    count = ((count as f64 * growth).ceil() as usize)
+                        .min(solver.max_steps.max(count + 1));
+                }
+                Err(e) => {
+                    self.work = Some(work);
+                    return Err(e);
+                }
+            }
+        };
+        self.work = Some(work);
+        self.steps = if worst < 0.5 * 0.9_f64.powi(8) {
+            ((count as f64 * 0.9).floor() as usize).max(2)
+        } else {
+            count
+        };
+        Ok(&self.phi)
+    }
+
+    /// The count the next point starts from.
+    #[cfg(test)]
     pub(crate) fn steps(&self) -> usize {
         self.steps
     }
 
-    /// Whether it tabulates series of `harmonics` harmonics.
-    pub(crate) fn fits(&self, harmonics: usize) -> bool {
-        self.harmonics.nrows() == 2 * harmonics + 1
+    /// Starts the next point from `steps` steps.
+    #[cfg(test)]
+    pub(crate) fn start_from(&mut self, steps: usize) {
+        self.steps = steps;
     }
 }
 
@@ -69,9 +179,9 @@ pub(crate) struct InPhase<'a> {
     inv_omega: f64,
     phases: &'a [f64],
     /// Column `s`: `M^-1 K_t / w` at `phases[s]`, row-major `N x N`.
-    stiffness: Mat<f64>,
+    stiffness: &'a Mat<f64>,
     /// `M^-1 C / w`, row-major.
-    damping: Vec<f64>,
+    damping: &'a [f64],
     /// The index in `phases` of the next evaluation.
     next: Cell<usize>,
 }
@@ -79,16 +189,15 @@ pub(crate) struct InPhase<'a> {
 impl<'a> InPhase<'a> {
     /// The field of the series `series` (rows: the basis of `table`; columns:
     /// the entries of `M^-1 K_t`, row-major) and of `M^-1 C` (`minv_c`) at
-    /// frequency `omega`.
-    pub(crate) fn new(
-        dofs: usize,
-        series: MatRef<'_, f64>,
-        minv_c: &[f64],
-        omega: f64,
+    /// frequency `omega`, its values written into the buffers it borrows.
+    fn new(
+        (series, minv_c, omega): (MatRef<'_, f64>, &[f64], f64),
         table: &'a StageTable,
+        stiffness: &'a mut Mat<f64>,
+        damping: &'a mut Vec<f64>,
     ) -> Self {
         let inv_omega = 1.0 / omega;
-        let mut stiffness = Mat::zeros(dofs * dofs, table.phases.len());
+        stiffness.resize_with(series.ncols(), table.phases.len(), |_, _| 0.0);
         matmul(
             stiffness.as_mut(),
             Accum::Replace,
@@ -97,12 +206,14 @@ impl<'a> InPhase<'a> {
             inv_omega,
             Par::Seq,
         );
+        damping.clear();
+        damping.extend(minv_c.iter().map(|c| c * inv_omega));
         Self {
-            dofs,
+            dofs: minv_c.len().isqrt(),
             inv_omega,
             phases: &table.phases,
             stiffness,
-            damping: minv_c.iter().map(|c| c * inv_omega).collect(),
+            damping,
             next: Cell::new(0),
         }
     }
@@ -171,5 +282,54 @@ impl VectorField for InPhase<'_> {
             3 => self.eval_dofs(3, phase, phi, dphi),
             n => self.eval_dofs(n, phase, phi, dphi),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_stage_table_gives_the_series_at_every_stage_phase() {
+        // Phi = [I 0; 0 0] isolates dV/dtau = -M^-1 K_t(tau) / w: at each
+        // listed phase, in the integration's order, against the series summed
+        // there term by term with each harmonic's own sine and cosine.
+        let (harmonics, omega) = (4, 1.3);
+        let series = Mat::from_fn(2 * harmonics + 1, 4, |h, e| {
+            ((h * 4 + e) as f64 * 0.37).sin() / (1 + h) as f64
+        });
+        let minv_c = [0.1, 0.02, 0.03, 0.05];
+        let table = StageTable::new(5, harmonics);
+        let (mut stiffness, mut damping) = (Mat::new(), Vec::new());
+        let field = InPhase::new(
+            (series.as_ref(), &minv_c, omega),
+            &table,
+            &mut stiffness,
+            &mut damping,
+        );
+        let mut phi = vec![0.0; 16];
+        phi[0] = 1.0;
+        phi[5] = 1.0;
+        let mut dphi = vec![0.0; 16];
+        let phases = Dop853::equal_step_times(0.0, 2.0 * PI, 5);
+        for &tau in &phases {
+            field.eval(tau, &phi, &mut dphi);
+            for e in 0..4 {
+                let mut want = series[(0, e)];
+                for k in 1..=harmonics {
+                    let (s, c) = (k as f64 * tau).sin_cos();
+                    want += series[(2 * k - 1, e)] * c + series[(2 * k, e)] * s;
+                }
+                let got = -dphi[(2 + e / 2) * 4 + e % 2] * omega;
+                assert!((got - want).abs() < 1e-13, "{tau}: {got} vs {want}");
+            }
+            assert!(dphi[..8].iter().all(|&v| v == 0.0));
+        }
+        // The step's end again (the new state's evaluation) is still found; a
+        // phase off the table gives no number.
+        field.eval(*phases.last().unwrap(), &phi, &mut dphi);
+        assert!(dphi.iter().all(|v| v.is_finite()));
+        field.eval(0.5, &phi, &mut dphi);
+        assert!(dphi.iter().all(|v| v.is_nan()));
     }
 }

@@ -13,7 +13,9 @@ pub struct Grid {
     pub block: usize,
     /// Harmonics `0..=2n` of the wide projection, `4n + 1` coefficients.
     pub wide: usize,
-    /// `E[j * block + h]`: basis function `h` (1, cos t, sin t, cos 2t, ...) at phase j.
+    /// `E[h * samples + j]`: basis function `h` (1, cos t, sin t, cos 2t, ...)
+    /// at phase `j`, a function's samples contiguous (a synthesis runs over the
+    /// functions, adding each to every sample).
     pub synthesis: Vec<f64>,
     /// `P[j * wide + h]`: the quadrature weight projecting sample j on basis
     /// function `h` of the harmonics `0..=2n`, a sample's weights contiguous (a
@@ -38,7 +40,7 @@ impl Grid {
         let inv = 1.0 / samples as f64;
         for j in 0..samples {
             let tau = 2.0 * PI * j as f64 * inv;
-            synthesis[j * block] = 1.0;
+            synthesis[j] = 1.0;
             let weights = &mut projection[j * wide..(j + 1) * wide];
             weights[0] = inv;
             for k in 1..=2 * harmonics {
@@ -46,8 +48,8 @@ impl Grid {
                 weights[2 * k - 1] = 2.0 * c * inv;
                 weights[2 * k] = 2.0 * s * inv;
                 if k <= harmonics {
-                    synthesis[j * block + 2 * k - 1] = c;
-                    synthesis[j * block + 2 * k] = s;
+                    synthesis[(2 * k - 1) * samples + j] = c;
+                    synthesis[2 * k * samples + j] = s;
                 }
             }
         }
@@ -57,6 +59,23 @@ impl Grid {
             wide,
             synthesis,
             projection,
+        }
+    }
+
+    /// `out[j] = scale * sum_h E[h][j] coefficients[h]`: the samples of a
+    /// series, its terms added in order (from `-0.0`, as `Iterator::sum`).
+    pub fn synthesize(&self, coefficients: &[f64], scale: f64, out: &mut [f64]) {
+        out.fill(-0.0);
+        for (&c, basis) in coefficients
+            .iter()
+            .zip(self.synthesis.chunks_exact(self.samples))
+        {
+            for (o, &e) in out.iter_mut().zip(basis) {
+                *o += e * c;
+            }
+        }
+        for o in out.iter_mut() {
+            *o *= scale;
         }
     }
 

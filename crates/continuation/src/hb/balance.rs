@@ -7,7 +7,7 @@ use faer::MatMut;
 use super::aft::Grid;
 use super::layout::{Layout, Part};
 use super::phases::{self, displacement, harmonics, with_derivatives, PhaseTable};
-use crate::polynomial::{PolynomialSystem, MAX_DOFS};
+use crate::polynomial::{PolynomialSystem, PowerTable};
 
 /// Harmonic balance of a [`PolynomialSystem`] with `n` harmonics, scaled.
 ///
@@ -26,9 +26,11 @@ pub struct HarmonicBalance {
     grid: Grid,
     scale: f64,
     forcing_harmonic: usize,
-    /// Displacement samples, `samples x N`.
+    /// Displacement samples, `N x samples` (a coordinate's samples contiguous).
     u: Vec<f64>,
-    /// Nonlinear force samples, `samples x N`.
+    /// Their powers, for the nonlinear terms at all samples at once.
+    powers: PowerTable,
+    /// Nonlinear force samples, `N x samples`.
     f: Vec<f64>,
     /// Nonlinear force Jacobian samples, `N x N x samples` (each entry's samples
     /// contiguous, for the projections).
@@ -51,6 +53,7 @@ impl HarmonicBalance {
             scale,
             forcing_harmonic: 1,
             u: vec![0.0; s * dofs],
+            powers: PowerTable::default(),
             f: vec![0.0; s * dofs],
             df: vec![0.0; s * dofs * dofs],
             wide: vec![0.0; 4 * harmonics + 1],
@@ -88,22 +91,15 @@ impl HarmonicBalance {
     /// Synthesizes the displacement samples and the nonlinear force there.
     fn sample(&mut self, sys: &PolynomialSystem, q: &[f64], with_jacobian: bool) {
         let (n, b, s) = (self.layout.dofs, self.grid.block, self.grid.samples);
-        for j in 0..s {
-            let e = &self.grid.synthesis[j * b..(j + 1) * b];
-            for i in 0..n {
-                let qi = &q[i * b..(i + 1) * b];
-                self.u[j * n + i] = self.scale * e.iter().zip(qi).map(|(x, y)| x * y).sum::<f64>();
-            }
-            let (u, f) = (&self.u[j * n..(j + 1) * n], &mut self.f[j * n..(j + 1) * n]);
-            f.fill(0.0);
-            sys.add_nonlinear_force(u, f);
-            if with_jacobian {
-                let mut df = [0.0; MAX_DOFS * MAX_DOFS];
-                sys.add_nonlinear_jacobian(u, &mut df[..n * n]);
-                for (pair, &v) in df[..n * n].iter().enumerate() {
-                    self.df[pair * s + j] = v;
-                }
-            }
+        for (u, qi) in self.u.chunks_exact_mut(s).zip(q.chunks_exact(b)) {
+            self.grid.synthesize(qi, self.scale, u);
+        }
+        self.powers.fill(&self.u, n, s);
+        self.f.fill(0.0);
+        sys.add_nonlinear_forces(&mut self.powers, &mut self.f);
+        if with_jacobian {
+            self.df.fill(0.0);
+            sys.add_nonlinear_jacobians(&mut self.powers, &mut self.df);
         }
     }
 
@@ -201,10 +197,10 @@ impl HarmonicBalance {
 
     /// The linear terms, the projected nonlinear force and the loads, into `r`.
     fn linear_and_projected(&self, sys: &PolynomialSystem, q: &[f64], omega: f64, r: &mut [f64]) {
-        let (n, b) = (self.layout.dofs, self.grid.block);
+        let (n, b, s) = (self.layout.dofs, self.grid.block, self.grid.samples);
         for i in 0..n {
             let row = &mut r[i * b..(i + 1) * b];
-            self.grid.project(|j| self.f[j * n + i], row);
+            self.grid.project(|j| self.f[i * s + j], row);
             for out in row.iter_mut() {
                 *out /= self.scale;
             }
