@@ -66,7 +66,7 @@ pub enum StepFailure {
     /// The tangent turned by more than the largest angle allowed.
     #[error("tangent turned by {angle:.3} rad")]
     Turned {
-        /// The angle [rad].
+        /// The angle (rad).
         angle: f64,
     },
 }
@@ -148,7 +148,7 @@ pub struct Settings {
     pub max_iterations: usize,
     /// The iteration count the step adaptation aims at.
     pub target_iterations: usize,
-    /// Largest angle between successive tangents [rad]; a larger one rejects the
+    /// Largest angle between successive tangents (rad); a larger one rejects the
     /// step (it would skip structure).
     pub max_angle: f64,
 }

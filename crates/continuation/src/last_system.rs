@@ -1,8 +1,11 @@
 //! The system a [`SystemFamily`] built at the parameter of a problem's last
-//! residual or linearization. A corrector's last linearization (for the tangent)
-//! is at the point the branch then evaluates, which so builds no system of its
-//! own; a model's system can cost far more than its use (the joint's solves its
-//! fixed point).
+//! residual or linearization, kept for the next one: a model's system can cost
+//! far more than its use (the joint's solves its fixed point), and a corrector
+//! asks for nearby parameters again and again, where the kept one is set in
+//! place. An equilibrium corrector's last linearization (for the tangent) is at
+//! the point the branch then evaluates, which so builds no system of its own; a
+//! cycle's tangent comes from the last Newton iterate, one parameter before,
+//! and its evaluation updates the system once.
 
 use crate::arclength::ProblemError;
 use crate::family::SystemFamily;

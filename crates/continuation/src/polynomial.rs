@@ -74,7 +74,7 @@ impl Powers {
 /// points ([`PolynomialSystem::add_nonlinear_forces`]), the same products as
 /// [`Powers`] gives at each point.
 #[derive(Debug, Clone, Default)]
-pub struct PowerTable {
+pub(crate) struct PowerTable {
     points: usize,
     /// `u_d^p` of point `j` at `(d * (MAX_POWER + 1) + p) * points + j`.
     values: Vec<f64>,
@@ -85,9 +85,12 @@ pub struct PowerTable {
 impl PowerTable {
     /// The powers at `points` points of `dofs` coordinates, coordinate `d` of
     /// point `j` at `coordinates[d * points + j]`.
-    pub fn fill(&mut self, coordinates: &[f64], dofs: usize, points: usize) {
+    pub(crate) fn fill(&mut self, coordinates: &[f64], dofs: usize, points: usize) {
         let rows = MAX_POWER + 1;
         self.points = points;
+        if points == 0 {
+            return;
+        }
         self.values.resize(dofs * rows * points, 0.0);
         self.scratch.resize(points, 0.0);
         for (d, u) in coordinates.chunks_exact(points).take(dofs).enumerate() {
@@ -489,13 +492,13 @@ impl PolynomialSystem {
     /// [`PolynomialSystem::add_nonlinear_force`] at every point of `powers`:
     /// `N_i` of point `j` added to `out[i * points + j]`, the same number as at
     /// the point alone.
-    pub fn add_nonlinear_forces(&self, powers: &mut PowerTable, out: &mut [f64]) {
+    pub(crate) fn add_nonlinear_forces(&self, powers: &mut PowerTable, out: &mut [f64]) {
         powers.add(&self.force_terms, self.dofs(), out);
     }
 
     /// [`PolynomialSystem::add_nonlinear_jacobian`] at every point of
     /// `powers`: `dN_i/du_l` of point `j` added to `out[(i * N + l) * points + j]`.
-    pub fn add_nonlinear_jacobians(&self, powers: &mut PowerTable, out: &mut [f64]) {
+    pub(crate) fn add_nonlinear_jacobians(&self, powers: &mut PowerTable, out: &mut [f64]) {
         powers.add(&self.jacobian_terms, self.dofs(), out);
     }
 

@@ -128,7 +128,8 @@ impl LinearSecondOrder for AlongOrbit {
 /// The Floquet multipliers of the HB solution `q` (scaled coefficients of `hb`)
 /// with fundamental frequency `omega`, over its period `2 pi / omega`, by the
 /// fixed-step Gauss–Legendre collocation `solver` of the variational equation
-/// (same field as [`orbit_multipliers`]). `steps` is the step count to start
+/// (in physical time; the default monodromy integrates the same equation in
+/// the phase). `steps` is the step count to start
 /// from, and on return the one to start the next point from (0 lets the
 /// integrator choose).
 pub fn collocated_multipliers(
@@ -156,7 +157,7 @@ pub fn collocated_multipliers(
 /// Equal steps rather than the adaptive control: the count carries over from
 /// point to point along a branch, and with it the stage phases and the table.
 /// The adaptive run takes about as many evaluations (its start ramps up from a
-/// small step, and it rejects one step in six) but each costs a sine, a
+/// small step, and it rejects one step in seven) but each costs a sine, a
 /// cosine and the series summed.
 pub(crate) fn orbit_multipliers(
     sys: &PolynomialSystem,
@@ -233,13 +234,17 @@ mod tests {
             v.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
             v
         };
-        for (a, b) in by_real(values).iter().zip(&by_real(reference)) {
+        for (a, b) in by_real(values).iter().zip(&by_real(reference.clone())) {
             assert!((a - b).norm() < 1e-8, "{a} vs {b}");
         }
-        // Started from too few steps, it takes as many as the tolerance needs.
+        // Started from too few steps, it starts again with as many as the
+        // tolerance needs, and gives the same multipliers.
         memo.equal.start_from(3);
-        orbit_multipliers(&sys, &hb, &q, omega, solver, &mut memo).unwrap();
-        let again = memo.equal.steps();
-        assert!(again >= first * 9 / 10, "{again} vs {first}");
+        let again = orbit_multipliers(&sys, &hb, &q, omega, solver, &mut memo).unwrap();
+        let steps = memo.equal.steps();
+        assert!(steps >= first * 9 / 10, "{steps} vs {first}");
+        for (a, b) in by_real(again).iter().zip(&by_real(reference)) {
+            assert!((a - b).norm() < 1e-8, "{a} vs {b}");
+        }
     }
 }

@@ -57,8 +57,14 @@ impl StageTable {
 }
 
 /// The step count of the first equal-step monodromy of a branch: the joint's
-/// cycles need 20 to 50 DOP853 steps at the default tolerances.
+/// cycles need 19 to 52 DOP853 steps at the default tolerances.
 const FIRST_STEPS: usize = 24;
+
+/// The most equal steps a monodromy takes (the solver's `max_steps` where that
+/// is fewer): a table of that many steps' stage phases holds some 45 000
+/// columns, a few megabytes, where a point that never meets the tolerance
+/// would otherwise grow it to the solver's budget.
+const MAX_EQUAL_STEPS: usize = 4096;
 
 /// What the equal-step monodromy keeps from one point of a branch to the
 /// next: the step count to start from, the table for the count last used,
@@ -98,7 +104,9 @@ impl EqualSteps {
     /// integration starts again with the count times `(2 err)^(1/8)` (at least
     /// a tenth more, at most four times): the error norm scales as `h^8`, so
     /// that aims at half the tolerance. The next point starts from a tenth
-    /// fewer where that would still be within half of it.
+    /// fewer where that would still be within half of it. More than
+    /// [`MAX_EQUAL_STEPS`] (or `solver.max_steps`) is
+    /// [`IntegrateError::TooManySteps`].
     pub(crate) fn monodromy(
         &mut self,
         series: MatRef<'_, f64>,
@@ -114,11 +122,16 @@ impl EqualSteps {
             _ => Dop853Work::new(dim),
         };
         self.phi.resize(dim, 0.0);
+        let budget = Dop853 {
+            max_steps: solver.max_steps.min(MAX_EQUAL_STEPS),
+            ..solver
+        };
         let mut count = if self.steps == 0 {
             FIRST_STEPS
         } else {
             self.steps
-        };
+        }
+        .min(budget.max_steps);
         let worst = loop {
             let table = match self.table.take() {
                 Some(t) if t.steps == count && t.fits(harmonics) => t,
@@ -134,14 +147,14 @@ impl EqualSteps {
                 *v = if k % (n + 1) == 0 { 1.0 } else { 0.0 };
             }
             let worst =
-                solver.integrate_equal(&field, 0.0, &mut self.phi, 2.0 * PI, count, &mut work);
+                budget.integrate_equal(&field, 0.0, &mut self.phi, 2.0 * PI, count, &mut work);
             self.table = Some(table);
             match worst {
                 Ok(worst) if worst <= 1.0 => break worst,
                 Ok(worst) => {
                     let growth = (2.0 * worst).powf(0.125).clamp(1.1, 4.0);
                     count = ((count as f64 * growth).ceil() as usize)
-                        .min(solver.max_steps.max(count + 1));
+                        .min(budget.max_steps.max(count + 1));
                 }
                 Err(e) => {
                     self.work = Some(work);
@@ -174,7 +187,7 @@ impl EqualSteps {
 /// `dPhi/dtau = [[0, I], [-M^-1 K_t(tau), -M^-1 C]] Phi / w` with `M^-1 K_t`
 /// read from its values at the stage phases of a [`StageTable`]; the state is
 /// `Phi` (`2N x 2N`, row-major), as in physical time.
-pub(crate) struct InPhase<'a> {
+struct InPhase<'a> {
     dofs: usize,
     inv_omega: f64,
     phases: &'a [f64],
@@ -243,15 +256,7 @@ impl<'a> InPhase<'a> {
             dphi.fill(f64::NAN);
             return;
         };
-        let b = self
-            .stiffness
-            .col(s)
-            .try_as_col_major()
-            .map(|c| c.as_slice());
-        let Some(b) = b else {
-            dphi.fill(f64::NAN);
-            return;
-        };
+        let b = self.stiffness.col_as_slice(s);
         for (d, &v) in dtop.iter_mut().zip(bottom) {
             *d = v * self.inv_omega;
         }

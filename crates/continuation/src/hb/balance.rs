@@ -262,6 +262,7 @@ impl HarmonicBalance {
             }
         };
         // Phase only matters, so the samples are over 2 pi (unit frequency).
+        let q = &q[..n * b];
         let samples = table.samples(q, self.scale);
         let (mut radii, mut biases) = (Vec::with_capacity(n), Vec::with_capacity(n));
         for (i, block) in q.chunks_exact(b).enumerate() {
@@ -305,7 +306,9 @@ fn extremum(block: &[f64], harmonics: usize, phase: f64, step: f64) -> f64 {
     };
     let (mut a, mut b) = (phase - step, phase + step);
     let (fa, fb) = (at(a)[1], at(b)[1]);
-    if fa * fb >= 0.0 {
+    // Not of opposite signs (NaN included): no bracket.
+    let bracketed = fa * fb < 0.0;
+    if !bracketed {
         return at(phase)[0];
     }
     // Orient the bracket so that the derivative is negative at `a`.
@@ -315,6 +318,9 @@ fn extremum(block: &[f64], harmonics: usize, phase: f64, step: f64) -> f64 {
     let mut p = phase;
     for _ in 0..100 {
         let [_, slope, curvature] = at(p);
+        if slope == 0.0 {
+            break;
+        }
         if slope < 0.0 {
             a = p;
         } else {

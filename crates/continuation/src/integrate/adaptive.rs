@@ -269,7 +269,12 @@ where
     F: VectorField + ?Sized,
     P: EmbeddedPair,
 {
-    if steps == 0 || steps > tol.max_steps {
+    if steps == 0 {
+        return Err(IntegrateError::InvalidInput {
+            reason: "an integration in equal steps needs at least one",
+        });
+    }
+    if steps > tol.max_steps {
         return Err(IntegrateError::TooManySteps {
             t: t0,
             max_steps: tol.max_steps,

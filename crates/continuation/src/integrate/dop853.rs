@@ -183,8 +183,10 @@ impl Adaptive<DormandPrince853> {
     /// control, and returns the largest of the steps' scaled error norms (at
     /// most one when every step meets `rtol` and `atol`). A step whose norm
     /// exceeds one ends the integration there: the norm is returned and `x`
-    /// holds the state where that step began. `h_init` and `h_min` play no part;
-    /// more than `max_steps` steps, or none, is [`IntegrateError::TooManySteps`].
+    /// holds the state where that step began. `h_init` and `h_min` are checked
+    /// as for [`Dop853::integrate`] but play no part; no steps is
+    /// [`IntegrateError::InvalidInput`], more than `max_steps`
+    /// [`IntegrateError::TooManySteps`].
     ///
     /// This is for a field integrated many times over the same interval (the
     /// monodromy matrix along a branch), where the step count that worked at
@@ -631,6 +633,7 @@ mod tests {
         // Each step's end is evaluated twice (its last stage and the new
         // state); the list holds it once.
         let mut seen = times.into_inner();
+        assert_eq!(seen.len(), 1 + 12 * steps);
         seen.dedup();
         let listed = Dop853::equal_step_times(t0, t1, steps);
         assert_eq!(listed.len(), 1 + 11 * steps);
@@ -669,11 +672,13 @@ mod tests {
             budget.integrate(&osc, 0.0, &mut x, 100.0, &mut work),
             Err(IntegrateError::TooManySteps { .. })
         ));
-        for steps in [0, 4] {
-            assert!(matches!(
-                budget.integrate_equal(&osc, 0.0, &mut x, 1.0, steps, &mut work),
-                Err(IntegrateError::TooManySteps { .. })
-            ));
-        }
+        assert!(matches!(
+            budget.integrate_equal(&osc, 0.0, &mut x, 1.0, 4, &mut work),
+            Err(IntegrateError::TooManySteps { .. })
+        ));
+        assert!(matches!(
+            budget.integrate_equal(&osc, 0.0, &mut x, 1.0, 0, &mut work),
+            Err(IntegrateError::InvalidInput { .. })
+        ));
     }
 }

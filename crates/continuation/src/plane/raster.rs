@@ -35,7 +35,7 @@ pub struct Raster {
 
 impl Raster {
     /// The raster of `window` in the cells of `resolution` cut by the walls of
-    /// `atlas` (its curves, see [`super::walls`]).
+    /// `atlas` (its curves, see the `walls` module).
     pub fn new(window: Window, atlas: &Atlas, resolution: &Resolution) -> Self {
         let (columns, rows) = (resolution.columns.max(1), resolution.rows.max(1));
         let mut raster = Self {
