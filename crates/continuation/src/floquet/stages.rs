@@ -13,6 +13,7 @@ use std::f64::consts::PI;
 use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, MatRef, Par};
 
+use crate::hb::basis;
 use crate::integrate::{Dop853, Dop853Work, IntegrateError};
 use crate::vector_field::VectorField;
 
@@ -32,17 +33,10 @@ impl StageTable {
     /// The table for `steps` steps and series of `harmonics` harmonics.
     fn new(steps: usize, harmonics: usize) -> Self {
         let phases = Dop853::equal_step_times(0.0, 2.0 * PI, steps);
-        let mut table = Mat::zeros(2 * harmonics + 1, phases.len());
-        for (s, &tau) in phases.iter().enumerate() {
-            table[(0, s)] = 1.0;
-            let (s1, c1) = tau.sin_cos();
-            let (mut sk, mut ck) = (s1, c1);
-            for k in 1..=harmonics {
-                table[(2 * k - 1, s)] = ck;
-                table[(2 * k, s)] = sk;
-                (sk, ck) = (sk * c1 + ck * s1, ck * c1 - sk * s1);
-            }
-        }
+        // Stored a basis function to a row, as the series' coefficients are.
+        let table = basis(phases.iter().copied(), harmonics)
+            .transpose()
+            .to_owned();
         Self {
             steps,
             phases,

@@ -14,3 +14,4 @@ mod phases;
 
 pub use balance::HarmonicBalance;
 pub use layout::{Layout, Part};
+pub(crate) use phases::basis;

@@ -43,6 +43,22 @@ pub(super) fn with_derivatives(
     d
 }
 
+/// The basis `1, cos tau, sin tau, cos 2 tau, ...` up to `harmonics` at each
+/// of `phases` (row `j` at the `j`-th, the layout of a block), the harmonics by
+/// [`harmonics`] from one `sin_cos` a phase.
+pub(crate) fn basis(phases: impl ExactSizeIterator<Item = f64>, harmonics: usize) -> Mat<f64> {
+    let mut basis = Mat::zeros(phases.len(), 2 * harmonics + 1);
+    for (j, tau) in phases.enumerate() {
+        let (s1, c1) = tau.sin_cos();
+        basis[(j, 0)] = 1.0;
+        for (k, (s, c)) in (1..).zip(self::harmonics(s1, c1, harmonics)) {
+            basis[(j, 2 * k - 1)] = c;
+            basis[(j, 2 * k)] = s;
+        }
+    }
+    basis
+}
+
 /// The basis `1, cos tau_j, sin tau_j, cos 2 tau_j, ...` of the phases
 /// `tau_j = 2 pi j / resolution`, `j < resolution`: computed once per
 /// discretization instead of at every cycle point, and applied to all the
@@ -57,16 +73,10 @@ impl PhaseTable {
     /// The table of `harmonics` harmonics at `resolution` phases.
     pub(super) fn new(resolution: usize, harmonics: usize) -> Self {
         let step = Self::step(resolution);
-        let mut basis = Mat::zeros(resolution, 2 * harmonics + 1);
-        for j in 0..resolution {
-            let (s1, c1) = (step * j as f64).sin_cos();
-            basis[(j, 0)] = 1.0;
-            for (k, (s, c)) in (1..).zip(self::harmonics(s1, c1, harmonics)) {
-                basis[(j, 2 * k - 1)] = c;
-                basis[(j, 2 * k)] = s;
-            }
+        let phases = (0..resolution).map(|j| step * j as f64);
+        Self {
+            basis: basis(phases, harmonics),
         }
-        Self { basis }
     }
 
     /// The phase spacing `2 pi / resolution`.
